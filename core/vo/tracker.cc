@@ -615,5 +615,88 @@ TrackingResult DirectTracker::Track(const Keyframe& keyframe, const ImagePyramid
   result.time_ms = MillisecondsSince(start);
   return result;
 }
+TrackingResult DirectTracker::RefineTranslation(const Keyframe& keyframe, const ImagePyramid& frame,
+                                                const SE3d& frame_from_keyframe,
+                                                const AffineBrightness& brightness, int level) {
+  const auto start = std::chrono::steady_clock::now();
+  TrackingResult result;
+  result.frame_from_keyframe = frame_from_keyframe;
+  result.brightness_a = brightness.a;
+  result.brightness_b = brightness.b;
+  auto fail = [&](std::string message) {
+    result.ok = false;
+    result.message = std::move(message);
+    result.time_ms = MillisecondsSince(start);
+    return result;
+  };
+  if (!keyframe.pyramid) return fail("keyframe has no image");
+  if (keyframe.id != keyframe_id_ || points_.empty()) SetKeyframe(keyframe);
+  if (level < 0 || level >= frame.num_levels() || level >= static_cast<int>(points_.size())) {
+    return fail("no pyramid level " + std::to_string(level));
+  }
+  const LevelPoints& points = points_[static_cast<size_t>(level)];
+  const int num_params = options_.estimate_affine_brightness ? 8 : 6;
+  Interleave(frame.level(level), &frame_samples_);
+  const LevelContext context{
+      &points,
+      &frame.level(level),
+      frame_samples_.data(),
+      static_cast<float>(2.0 * options_.photometric_noise_sigma * options_.photometric_noise_sigma),
+      static_cast<float>(options_.huber_threshold),
+      num_params,
+      static_cast<float>(options_.depth_variance_weight),
+      frame_from_keyframe.translation().cast<float>()};
+  Evaluation evaluation;
+  Evaluate(context, frame_from_keyframe, brightness, &evaluation);
+  if (evaluation.num_inside < options_.min_points_per_level) {
+    return fail("only " + std::to_string(evaluation.num_inside) + " points project into the frame");
+  }
+  Eigen::MatrixXd h;
+  Eigen::VectorXd g;
+  NormalEquations(evaluation, num_params, &h, &g);
+  // The free parameters: translation (rho, the first three of the left
+  // perturbation) and, when estimated, the brightness; the rotation's rows
+  // and columns are left out.
+  std::vector<int> free = {0, 1, 2};
+  if (num_params == 8) free.insert(free.end(), {6, 7});
+  const int n = static_cast<int>(free.size());
+  Eigen::MatrixXd h_free(n, n);
+  Eigen::VectorXd g_free(n);
+  for (int r = 0; r < n; ++r) {
+    g_free[r] = g[free[static_cast<size_t>(r)]];
+    for (int c = 0; c < n; ++c)
+      h_free(r, c) = h(free[static_cast<size_t>(r)], free[static_cast<size_t>(c)]);
+  }
+  Eigen::Matrix<double, kMaxParams, 1> reduced;
+  if (!SolveDamped(h_free, g_free, 0.0, &reduced)) return fail("singular normal equations");
+  Eigen::Matrix<double, kMaxParams, 1> step = Eigen::Matrix<double, kMaxParams, 1>::Zero();
+  for (int r = 0; r < n; ++r) step[free[static_cast<size_t>(r)]] = reduced[r];
+  const SE3d trial_pose(frame_from_keyframe.rotation(),
+                        frame_from_keyframe.translation() + step.head<3>());
+  AffineBrightness trial_brightness = brightness;
+  if (num_params == 8) {
+    trial_brightness.a += step[6];
+    trial_brightness.b += step[7];
+  }
+  Evaluation trial;
+  Evaluate(context, trial_pose, trial_brightness, &trial);
+  const bool better = trial.num_inside >= options_.min_points_per_level &&
+                      trial.MeanCost() < evaluation.MeanCost() && IsFinite(trial_pose);
+  const Evaluation& used = better ? trial : evaluation;
+  if (better) {
+    result.frame_from_keyframe = trial_pose;
+    result.brightness_a = trial_brightness.a;
+    result.brightness_b = trial_brightness.b;
+  }
+  result.iterations = 1;
+  result.residual_rms = std::sqrt(used.MeanCost());
+  result.good_fraction = static_cast<double>(used.num_good) / used.num_inside;
+  result.point_usage = static_cast<double>(used.num_inside) / static_cast<double>(points.size());
+  result.num_points = used.num_inside;
+  result.time_ms = MillisecondsSince(start);
+  if (!better) return fail("the step did not lower the cost");
+  result.ok = true;
+  return result;
+}
 
 }  // namespace ego

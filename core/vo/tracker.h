@@ -192,6 +192,16 @@ class DirectTracker {
                        const AffineBrightness& brightness_guess = {},
                        bool skip_sparse_levels = false);
 
+  // One Gauss-Newton step on the translation (and the affine brightness) at
+  // pyramid `level`, the rotation held fixed: the paper's re-initialisation
+  // after rotation averaging (section 4), where the averaged rotation is
+  // kept and the translation re-estimated from the photometric residual.
+  // The step is taken only when it lowers the cost; result.ok then, with
+  // residual and point statistics at that level. Never throws.
+  TrackingResult RefineTranslation(const Keyframe& keyframe, const ImagePyramid& frame,
+                                   const SE3d& frame_from_keyframe,
+                                   const AffineBrightness& brightness = {}, int level = 0);
+
   const TrackerOptions& options() const { return options_; }
   // Points per level of the cached keyframe (after subsampling).
   int NumPoints(int level) const;

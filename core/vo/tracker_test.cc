@@ -343,6 +343,31 @@ TEST_F(TrackerTest, RecoversKnownMotion) {
   }
 }
 
+TEST_F(TrackerTest, RefineTranslationKeepsRotationAndReducesTranslationError) {
+  const Keyframe keyframe = MakeKeyframe(*keyframe_render_, 6.0);
+  DirectTracker tracker{TrackerOptions()};
+  for (const SE3d& world_from_frame : TestMotions()) {
+    const Render frame_render = RenderBox(*texture_, world_from_frame);
+    const ImagePyramid frame(frame_render.intensity, TestCamera());
+    const SE3d truth = world_from_frame.inverse();
+    // The true rotation, the translation 1 cm off: as after rotation averaging.
+    const SE3d start(truth.rotation(), truth.translation() + Eigen::Vector3d(0.008, -0.004, 0.004));
+    const TrackingResult result = tracker.RefineTranslation(keyframe, frame, start);
+    ASSERT_TRUE(result.ok) << result.message;
+    const PoseError before = ErrorOf(start, truth);
+    const PoseError after = ErrorOf(result.frame_from_keyframe, truth);
+    std::printf("refine translation: %.2f -> %.2f mm\n", 1e3 * before.translation_m,
+                1e3 * after.translation_m);
+    EXPECT_LT(after.translation_m, 0.5 * before.translation_m);
+    EXPECT_LT(AngularDistance(result.frame_from_keyframe.rotation(), truth.rotation()), 1e-12);
+    EXPECT_EQ(result.iterations, 1);
+  }
+  // At the true pose there is nothing to gain: no step is taken.
+  const TrackingResult at_keyframe = tracker.RefineTranslation(keyframe, *keyframe.pyramid, SE3d());
+  EXPECT_LT(at_keyframe.frame_from_keyframe.translation().norm(), 1e-4);
+  EXPECT_FALSE(tracker.RefineTranslation(keyframe, *keyframe.pyramid, SE3d(), {}, 9).ok);
+}
+
 TEST_F(TrackerTest, TrackingTheKeyframeImageIsExact) {
   // At the true pose every point lands on a pixel centre, so interpolation
   // cannot blur the frame: pose and brightness come back without bias (the
