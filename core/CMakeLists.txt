@@ -3,6 +3,8 @@ add_subdirectory(geometry)
 add_subdirectory(camera)
 add_subdirectory(image)
 add_subdirectory(vo)
+add_subdirectory(loop)
+add_subdirectory(rotavg)
 
 # The engine facade (core/egomotion_estimator.h).
 egotask_add_library(ego_egomotion

@@ -1,0 +1,136 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+#include "core/base/status.h"
+#include "core/camera/pinhole_camera.h"
+#include "core/geometry/so3.h"
+
+namespace ego {
+
+// The relative rotation between two undistorted images of one pinhole camera
+// from image correspondences alone, without depth: the pairwise edges of
+// rotation averaging (loop closures seconds apart and consecutive keyframes),
+// section 4 of the egotask paper.
+//
+// Features. ORB (FAST corners with oriented BRIEF descriptors over a small
+// scale pyramid), matched by Hamming distance with Lowe's ratio test and a
+// one-to-one check. Descriptor matching rather than KLT tracking because loop
+// pairs are seconds apart and 10-30 deg of view change away, beyond what a
+// tracker bridges; ORB is rotation invariant in the image plane and cheap.
+//
+// Two models, each fitted in RANSAC on the matches and refined on its
+// inliers. With a, b the unit rays of a match (b_from_a = R, p_b = R p_a + t):
+//
+// * Rotation only (t negligible against the scene depth): b ~ R a, i.e. the
+//   homography K R K^-1. Minimal sample two matches (the rotation aligning
+//   two ray pairs, Kabsch); residual the pixel error in image b,
+//     r = pi(K R a) - x_b,   dr/d(delta) = dpi/dp * (-Hat(R a))
+//   for the left perturbation R <- Exp(delta) R (so3.h); refined by
+//   Gauss-Newton on the inliers.
+// * Essential: x_b^T E x_a = 0, E = Hat(t) R, on the normalised image
+//   points x = (x, y, 1). Nister's five-point solver in RANSAC
+//   (cv::findEssentialMat), the pose by cv::recoverPose (cheirality), then
+//   Gauss-Newton on the Sampson distances of the inliers,
+//     s = x_b^T E x_a / sqrt((E x_a)_1^2 + (E x_a)_2^2 + (E^T x_b)_1^2 + (E^T x_b)_2^2),
+//   over the left perturbation of R and two tangent directions of |t| = 1
+//   (Jacobian derived in pairwise_rotation.cc, checked numerically in the test).
+//
+// Model choice: the rotation-only model when its inliers are at least
+// min_rotation_inlier_ratio (0.9) of the essential model's, else the
+// essential. Under pure rotation both explain the same matches (the
+// essential is then degenerate, t undefined, and may pick up a few chance
+// matches along its epipolar lines), while parallax from a baseline turns
+// the rotation model's near matches into outliers and biases its rotation.
+// The essential is not fitted at all when the rotation model's inliers are
+// already that fraction of all matches (essential_inliers is then 0).
+// Torr's GRIC was tried first: its per-point model-dimension penalty keeps
+// the rotation model until about a third of the matches are inliers of the
+// essential alone, by which point the rotation is off by about a degree
+// (the 5 cm loop pair of the test).
+//
+// Uncertainty: sigma_deg = sqrt(trace(Sigma_R)) in degrees, the RMS angle
+// error, from the Gauss-Newton covariance Sigma = s^2 (J^T J)^-1 of the chosen
+// model (the rotation block, marginalised over t for the essential), with s^2
+// the residual variance of the inliers.
+struct PairwiseRotationOptions {
+  int max_features = 500;            // ORB keypoints per image at most.
+  int pyramid_levels = 4;            // ORB scale levels.
+  double pyramid_scale = 1.3;        // ORB scale factor between levels.
+  int fast_threshold = 12;           // FAST corner threshold [grey levels].
+  double max_ratio = 0.8;            // Lowe's ratio: best / second best distance.
+  int max_descriptor_distance = 80;  // Hamming distance of a match at most [bits of 256].
+  double ransac_threshold_px = 2.0;  // Inlier threshold of both models [pixels].
+  double ransac_confidence = 0.999;
+  int max_ransac_iterations = 1000;
+  // The rotation-only model wins with at least this fraction of the
+  // essential model's inliers [1].
+  double min_rotation_inlier_ratio = 0.9;
+  int refine_iterations = 8;  // Gauss-Newton steps on the inliers at most.
+  int min_matches = 25;       // Fewer matches than this: an error.
+  int min_inliers = 20;       // Fewer inliers of the chosen model: an error.
+  bool Check(std::string* why) const;
+};
+
+struct PairwiseRotation {
+  enum class Model { kEssential, kHomography };  // kHomography: the rotation-only K R K^-1.
+  SO3d b_from_a;                                 // cam_b_from_cam_a.
+  int matches = 0;
+  int inliers = 0;         // Of the chosen model.
+  double sigma_deg = 0.0;  // RMS angle error of b_from_a [deg].
+  Model model = Model::kHomography;
+  // The direction of t (in b, unit) for kEssential; zero for kHomography.
+  Eigen::Vector3d translation_direction = Eigen::Vector3d::Zero();
+  int rotation_inliers = 0;
+  int essential_inliers = 0;
+};
+
+// ORB keypoints and descriptors of one image; compute them once per keyframe
+// and reuse them for every pair it is in.
+struct PairwiseFeatures {
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;  // CV_8U, 32 bytes a row.
+};
+
+// `gray` is CV_8UC1. Blank or tiny images give few or no features (not an
+// error: the estimate reports it).
+PairwiseFeatures ExtractPairwiseFeatures(const cv::Mat& gray,
+                                         const PairwiseRotationOptions& options);
+
+// Errors: kInvalidArgument for invalid options; kFailedPrecondition for too
+// few matches or inliers (the message says how many).
+StatusOr<PairwiseRotation> EstimatePairwiseRotation(const PairwiseFeatures& a,
+                                                    const PairwiseFeatures& b,
+                                                    const PinholeCamera& camera,
+                                                    const PairwiseRotationOptions& options);
+
+// Both steps; also kInvalidArgument when an image is not CV_8UC1 of the
+// camera's size.
+StatusOr<PairwiseRotation> EstimatePairwiseRotation(const cv::Mat& gray_a, const cv::Mat& gray_b,
+                                                    const PinholeCamera& camera,
+                                                    const PairwiseRotationOptions& options);
+
+const char* PairwiseModelName(PairwiseRotation::Model model);
+
+namespace internal {
+
+// r = pi(K R a) - x_b and dr/d(delta) (2x3); false when R a is not in front.
+bool RotationReprojectionResidual(const PinholeCamera& camera, const Eigen::Vector3d& ray_a,
+                                  const Eigen::Vector2d& pixel_b, const SO3d& b_from_a,
+                                  Eigen::Vector2d* residual,
+                                  Eigen::Matrix<double, 2, 3>* d_residual_d_rotation);
+
+// The Sampson distance of normalised points x_a, x_b (third coordinate 1)
+// for E = Hat(t) R, and its derivative with respect to (delta, beta): the
+// left rotation perturbation and t <- t + t_basis beta (t_basis 3x2).
+double SampsonResidual(const Eigen::Vector3d& x_a, const Eigen::Vector3d& x_b, const SO3d& b_from_a,
+                       const Eigen::Vector3d& translation,
+                       const Eigen::Matrix<double, 3, 2>& t_basis,
+                       Eigen::Matrix<double, 1, 5>* d_residual_d_params);
+
+}  // namespace internal
+}  // namespace ego

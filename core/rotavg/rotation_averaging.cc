@@ -1,0 +1,409 @@
+#include "core/rotavg/rotation_averaging.h"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <queue>
+#include <sstream>
+#include <tuple>
+#include <utility>
+
+namespace ego {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  const size_t middle = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(middle), values.end());
+  return values[middle];
+}
+
+// Lists up to ten camera indices: "3, 7, 9 (3 in all)".
+std::string ListCameras(const std::vector<int>& cameras) {
+  std::ostringstream out;
+  const size_t shown = std::min<size_t>(cameras.size(), 10);
+  for (size_t k = 0; k < shown; ++k) out << (k ? ", " : "") << cameras[k];
+  if (cameras.size() > shown) out << ", ...";
+  out << " (" << cameras.size() << " in all)";
+  return out.str();
+}
+
+// The world-frame edge error Log(R_j^-1 R_ij R_i) (see the header).
+Eigen::Vector3d EdgeError(const RelativeRotation& edge, const std::vector<SO3d>& cam_from_world) {
+  return (cam_from_world[edge.j].inverse() * edge.j_from_i * cam_from_world[edge.i]).Log();
+}
+
+// The reweighted least-squares step of the header: a weighted graph Laplacian
+// without the gauge row and column, whose sparsity pattern is fixed, so the
+// symbolic analysis is done once and every step only refactorises.
+class LaplacianSolver {
+ public:
+  LaplacianSolver(const std::vector<RelativeRotation>& edges, int num_cameras, int gauge)
+      : edges_(edges), num_cameras_(num_cameras), gauge_(gauge) {
+    index_.assign(num_cameras, -1);
+    int next = 0;
+    for (int c = 0; c < num_cameras; ++c) {
+      if (c != gauge) index_[c] = next++;
+    }
+    const int size = num_cameras - 1;
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(edges.size() * 4 + static_cast<size_t>(size));
+    for (int c = 0; c < size; ++c) triplets.emplace_back(c, c, 1.0);
+    for (const RelativeRotation& edge : edges) {
+      const int a = index_[edge.i];
+      const int b = index_[edge.j];
+      if (a >= 0 && b >= 0) {
+        triplets.emplace_back(a, b, 1.0);
+        triplets.emplace_back(b, a, 1.0);
+      }
+    }
+    laplacian_.resize(size, size);
+    laplacian_.setFromTriplets(triplets.begin(), triplets.end());
+    laplacian_.makeCompressed();
+    // Where each edge's four entries live in the value array.
+    slots_.resize(edges.size());
+    const double* values = laplacian_.valuePtr();
+    for (size_t e = 0; e < edges.size(); ++e) {
+      const int a = index_[edges[e].i];
+      const int b = index_[edges[e].j];
+      Slots& slot = slots_[e];
+      if (a >= 0) slot.aa = &laplacian_.coeffRef(a, a) - values;
+      if (b >= 0) slot.bb = &laplacian_.coeffRef(b, b) - values;
+      if (a >= 0 && b >= 0) {
+        slot.ab = &laplacian_.coeffRef(a, b) - values;
+        slot.ba = &laplacian_.coeffRef(b, a) - values;
+      }
+    }
+    ldlt_.analyzePattern(laplacian_);
+  }
+
+  // Solves (A^T W A) x = A^T W b; x[gauge] = 0. False when the factorisation
+  // fails (weights that underflow to a singular system).
+  bool Solve(const std::vector<double>& weights, const std::vector<Eigen::Vector3d>& errors,
+             std::vector<Eigen::Vector3d>* steps) {
+    const int size = num_cameras_ - 1;
+    double* values = laplacian_.valuePtr();
+    std::fill(values, values + laplacian_.nonZeros(), 0.0);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(size, 3);
+    for (size_t e = 0; e < edges_.size(); ++e) {
+      const double w = weights[e];
+      const Slots& slot = slots_[e];
+      if (slot.aa >= 0) values[slot.aa] += w;
+      if (slot.bb >= 0) values[slot.bb] += w;
+      if (slot.ab >= 0) {
+        values[slot.ab] -= w;
+        values[slot.ba] -= w;
+      }
+      const int a = index_[edges_[e].i];
+      const int b = index_[edges_[e].j];
+      if (a >= 0) rhs.row(a) -= w * errors[e].transpose();
+      if (b >= 0) rhs.row(b) += w * errors[e].transpose();
+    }
+    ldlt_.factorize(laplacian_);
+    if (ldlt_.info() != Eigen::Success) return false;
+    const Eigen::MatrixXd solution = ldlt_.solve(rhs);
+    if (ldlt_.info() != Eigen::Success || !solution.allFinite()) return false;
+    steps->assign(num_cameras_, Eigen::Vector3d::Zero());
+    for (int c = 0; c < num_cameras_; ++c) {
+      if (c != gauge_) (*steps)[c] = solution.row(index_[c]).transpose();
+    }
+    return true;
+  }
+
+ private:
+  struct Slots {
+    long aa = -1, bb = -1, ab = -1, ba = -1;
+  };
+  const std::vector<RelativeRotation>& edges_;
+  int num_cameras_;
+  int gauge_;
+  std::vector<int> index_;  // Camera -> row of the reduced Laplacian (-1 for the gauge).
+  Eigen::SparseMatrix<double> laplacian_;
+  std::vector<Slots> slots_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+};
+
+}  // namespace
+
+bool RotationAveragingOptions::Check(std::string* why) const {
+  auto fail = [why](const char* message) {
+    if (why) *why = message;
+    return false;
+  };
+  if (max_l1_iterations < 0) return fail("max_l1_iterations must be >= 0");
+  if (max_irls_iterations < 0) return fail("max_irls_iterations must be >= 0");
+  if (!(robust_sigma_deg > 0.0) || !std::isfinite(robust_sigma_deg)) {
+    return fail("robust_sigma_deg must be positive");
+  }
+  if (!(l1_epsilon_deg > 0.0) || !std::isfinite(l1_epsilon_deg)) {
+    return fail("l1_epsilon_deg must be positive");
+  }
+  if (!(tolerance_deg > 0.0) || !std::isfinite(tolerance_deg)) {
+    return fail("tolerance_deg must be positive");
+  }
+  if (gauge < 0) return fail("gauge must be a camera index (>= 0)");
+  return true;
+}
+
+std::string RotationAveragingSummary::BriefReport() const {
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "rotavg: %d cams %d edges, L1 %d + IRLS %d it, median residual %.3g -> %.3g deg, "
+                "%d outliers, %s, %.3f s",
+                num_cameras, num_edges, l1_iterations, irls_iterations, initial_median_residual_deg,
+                final_median_residual_deg, outlier_edges, converged ? "converged" : "not converged",
+                time_s);
+  return line;
+}
+
+Status CheckViewGraph(const std::vector<RelativeRotation>& edges, int num_cameras, int gauge) {
+  if (num_cameras < 1) return InvalidArgumentError("rotation averaging needs at least one camera");
+  if (gauge < 0 || gauge >= num_cameras) {
+    return InvalidArgumentError("gauge camera " + std::to_string(gauge) + " is out of range (" +
+                                std::to_string(num_cameras) + " cameras)");
+  }
+  std::vector<std::vector<int>> neighbours(num_cameras);
+  for (size_t e = 0; e < edges.size(); ++e) {
+    const RelativeRotation& edge = edges[e];
+    const std::string name = "edge " + std::to_string(e) + " (" + std::to_string(edge.i) + ", " +
+                             std::to_string(edge.j) + ")";
+    if (edge.i < 0 || edge.i >= num_cameras || edge.j < 0 || edge.j >= num_cameras) {
+      return InvalidArgumentError(name + ": camera index out of range (" +
+                                  std::to_string(num_cameras) + " cameras)");
+    }
+    if (edge.i == edge.j) return InvalidArgumentError(name + ": joins a camera to itself");
+    if (!(edge.weight > 0.0) || !std::isfinite(edge.weight)) {
+      return InvalidArgumentError(name + ": weight must be positive and finite");
+    }
+    if (!edge.j_from_i.quaternion().coeffs().allFinite()) {
+      return InvalidArgumentError(name + ": rotation is not finite");
+    }
+    neighbours[edge.i].push_back(edge.j);
+    neighbours[edge.j].push_back(edge.i);
+  }
+  std::vector<char> reached(num_cameras, 0);
+  std::vector<int> stack = {gauge};
+  reached[gauge] = 1;
+  while (!stack.empty()) {
+    const int c = stack.back();
+    stack.pop_back();
+    for (int n : neighbours[c]) {
+      if (!reached[n]) {
+        reached[n] = 1;
+        stack.push_back(n);
+      }
+    }
+  }
+  std::vector<int> isolated, disconnected;
+  for (int c = 0; c < num_cameras; ++c) {
+    if (neighbours[c].empty() && num_cameras > 1) {
+      isolated.push_back(c);
+    } else if (!reached[c]) {
+      disconnected.push_back(c);
+    }
+  }
+  if (!isolated.empty()) {
+    return InvalidArgumentError("cameras in no edge: " + ListCameras(isolated));
+  }
+  if (!disconnected.empty()) {
+    return InvalidArgumentError("view graph is disconnected: cameras " + ListCameras(disconnected) +
+                                " are not connected to the gauge camera " + std::to_string(gauge));
+  }
+  return Status::Ok();
+}
+
+std::vector<int> TriangleSupport(const std::vector<RelativeRotation>& edges, int num_cameras,
+                                 double threshold_deg) {
+  // Neighbours of each camera, sorted, with the edge that joins them.
+  std::vector<std::vector<std::pair<int, int>>> adjacent(num_cameras);
+  for (size_t e = 0; e < edges.size(); ++e) {
+    adjacent[edges[e].i].emplace_back(edges[e].j, static_cast<int>(e));
+    adjacent[edges[e].j].emplace_back(edges[e].i, static_cast<int>(e));
+  }
+  for (auto& list : adjacent) std::sort(list.begin(), list.end());
+  // to_from_from of edge `e` seen from camera `from`.
+  auto relative = [&edges](int e, int from) {
+    return edges[e].i == from ? edges[e].j_from_i : edges[e].j_from_i.inverse();
+  };
+  const double threshold = threshold_deg / kDegPerRad;
+  std::vector<int> support(edges.size(), 0);
+  for (size_t e = 0; e < edges.size(); ++e) {
+    const int i = edges[e].i;
+    const int j = edges[e].j;
+    for (const auto& [k, f] : adjacent[i]) {
+      if (k == j) continue;
+      const auto found =
+          std::lower_bound(adjacent[j].begin(), adjacent[j].end(), std::make_pair(k, -1));
+      if (found == adjacent[j].end() || found->first != k) continue;
+      // j_from_i against j_from_k * k_from_i.
+      const SO3d around = relative(found->second, k) * relative(f, i);
+      if (AngularDistance(around, edges[e].j_from_i) < threshold) ++support[e];
+    }
+  }
+  return support;
+}
+
+StatusOr<std::vector<SO3d>> SpanningTreeRotations(const std::vector<RelativeRotation>& edges,
+                                                  int num_cameras, int gauge,
+                                                  double triangle_threshold_deg) {
+  EGO_RETURN_IF_ERROR(CheckViewGraph(edges, num_cameras, gauge));
+  std::vector<std::vector<int>> incident(num_cameras);
+  for (size_t e = 0; e < edges.size(); ++e) {
+    incident[edges[e].i].push_back(static_cast<int>(e));
+    incident[edges[e].j].push_back(static_cast<int>(e));
+  }
+  const std::vector<int> support = TriangleSupport(edges, num_cameras, triangle_threshold_deg);
+  // Prim's algorithm: most supporting triangles first, then the highest weight.
+  std::vector<SO3d> cam_from_world(num_cameras);
+  std::vector<char> done(num_cameras, 0);
+  using Entry = std::tuple<int, double, int>;  // (support, weight, edge)
+  std::priority_queue<Entry> queue;
+  auto add = [&](int camera) {
+    done[camera] = 1;
+    for (int e : incident[camera]) queue.emplace(support[e], edges[e].weight, e);
+  };
+  add(gauge);
+  while (!queue.empty()) {
+    const RelativeRotation& edge = edges[std::get<2>(queue.top())];
+    queue.pop();
+    if (done[edge.i] && !done[edge.j]) {
+      cam_from_world[edge.j] = edge.j_from_i * cam_from_world[edge.i];
+      add(edge.j);
+    } else if (done[edge.j] && !done[edge.i]) {
+      cam_from_world[edge.i] = edge.j_from_i.inverse() * cam_from_world[edge.j];
+      add(edge.i);
+    }
+  }
+  return cam_from_world;
+}
+
+std::vector<double> RelativeRotationResidualsDeg(const std::vector<RelativeRotation>& edges,
+                                                 const std::vector<SO3d>& cam_from_world) {
+  std::vector<double> residuals(edges.size());
+  for (size_t e = 0; e < edges.size(); ++e) {
+    residuals[e] = kDegPerRad * AngularDistance(cam_from_world[edges[e].j] *
+                                                    cam_from_world[edges[e].i].inverse(),
+                                                edges[e].j_from_i);
+  }
+  return residuals;
+}
+
+StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRotation>& edges,
+                                                   const std::vector<SO3d>& initial_cam_from_world,
+                                                   const RotationAveragingOptions& options) {
+  const auto start_time = std::chrono::steady_clock::now();
+  std::string why;
+  if (!options.Check(&why)) return InvalidArgumentError("rotation averaging options: " + why);
+
+  RotationAveragingResult result;
+  if (initial_cam_from_world.empty()) {
+    int num_cameras = 0;
+    for (const RelativeRotation& edge : edges) {
+      num_cameras = std::max({num_cameras, edge.i + 1, edge.j + 1});
+    }
+    if (num_cameras == 0)
+      return InvalidArgumentError("rotation averaging: no edges and no cameras");
+    StatusOr<std::vector<SO3d>> tree = SpanningTreeRotations(edges, num_cameras, options.gauge);
+    if (!tree.ok()) return tree.status();
+    result.cam_from_world = std::move(tree).value();
+  } else {
+    EGO_RETURN_IF_ERROR(
+        CheckViewGraph(edges, static_cast<int>(initial_cam_from_world.size()), options.gauge));
+    result.cam_from_world = initial_cam_from_world;
+  }
+  std::vector<SO3d>& cam_from_world = result.cam_from_world;
+  const int num_cameras = static_cast<int>(cam_from_world.size());
+  RotationAveragingSummary& summary = result.summary;
+  summary.num_cameras = num_cameras;
+  summary.num_edges = static_cast<int>(edges.size());
+
+  const size_t num_edges = edges.size();
+  std::vector<Eigen::Vector3d> errors(num_edges);
+  std::vector<double> residuals(num_edges);  // [rad]
+  auto relinearise = [&]() {
+    for (size_t e = 0; e < num_edges; ++e) {
+      errors[e] = EdgeError(edges[e], cam_from_world);
+      residuals[e] = errors[e].norm();
+    }
+  };
+  relinearise();
+  summary.initial_median_residual_deg = kDegPerRad * Median(residuals);
+
+  const double sigma = options.robust_sigma_deg / kDegPerRad;
+  const double l1_epsilon = options.l1_epsilon_deg / kDegPerRad;
+  const double tolerance = options.tolerance_deg / kDegPerRad;
+  auto robust_weight = [&](double r) {
+    if (options.loss == RotationLoss::kL2) return 1.0;
+    const double ratio = sigma * sigma / (sigma * sigma + r * r);
+    return ratio * ratio;
+  };
+
+  if (num_cameras > 1) {
+    LaplacianSolver solver(edges, num_cameras, options.gauge);
+    std::vector<double> weights(num_edges);
+    std::vector<Eigen::Vector3d> steps;
+    // Reweighted steps until one moves no camera by more than `stop` or the
+    // iterations run out; counts them in *iterations.
+    auto run_phase = [&](int max_iterations, const std::function<double(double)>& weight_of,
+                         double stop, int* iterations,
+                         const std::function<void()>& before_step = nullptr) -> StatusOr<bool> {
+      for (int it = 0; it < max_iterations; ++it) {
+        if (before_step) before_step();
+        for (size_t e = 0; e < num_edges; ++e) {
+          weights[e] = edges[e].weight * weight_of(residuals[e]);
+        }
+        if (!solver.Solve(weights, errors, &steps)) {
+          return InternalError("rotation averaging: the reweighted system is singular");
+        }
+        double largest = 0.0;
+        for (int c = 0; c < num_cameras; ++c) {
+          cam_from_world[c] = cam_from_world[c] * SO3d::Exp(steps[c]);
+          largest = std::max(largest, steps[c].norm());
+        }
+        relinearise();
+        ++*iterations;
+        if (largest < stop) return true;
+      }
+      return false;
+    };
+    if (options.l1_start) {
+      // w = 1 / sqrt(r^2 + eps^2), eps the current median residual (header).
+      double epsilon = l1_epsilon;
+      StatusOr<bool> l1 = run_phase(
+          options.max_l1_iterations,
+          [&](double r) { return 1.0 / std::sqrt(r * r + epsilon * epsilon); }, tolerance,
+          &summary.l1_iterations, [&]() { epsilon = std::max(l1_epsilon, Median(residuals)); });
+      if (!l1.ok()) return l1.status();
+      summary.converged = *l1;
+    }
+    if (options.max_irls_iterations > 0) {
+      StatusOr<bool> irls = run_phase(options.max_irls_iterations, robust_weight, tolerance,
+                                      &summary.irls_iterations);
+      if (!irls.ok()) return irls.status();
+      summary.converged = *irls;
+    }
+  } else {
+    summary.converged = true;
+  }
+
+  result.edge_weights.resize(num_edges);
+  result.edge_residuals_deg.resize(num_edges);
+  for (size_t e = 0; e < num_edges; ++e) {
+    result.edge_weights[e] = robust_weight(residuals[e]);
+    result.edge_residuals_deg[e] = kDegPerRad * residuals[e];
+    if (residuals[e] > sigma) ++summary.outlier_edges;
+  }
+  summary.final_median_residual_deg = kDegPerRad * Median(residuals);
+  summary.time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  return result;
+}
+
+}  // namespace ego

@@ -1,0 +1,280 @@
+#include "core/rotavg/rotation_averaging.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/rotavg/rotation_averaging_baselines.h"
+
+namespace ego {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+SyntheticViewGraph MakeGraph(int num_cameras, double noise_deg, double outlier_fraction,
+                             uint32_t seed = 7) {
+  SyntheticViewGraphOptions options;
+  options.num_cameras = num_cameras;
+  options.noise_deg = noise_deg;
+  options.outlier_fraction = outlier_fraction;
+  options.seed = seed;
+  StatusOr<SyntheticViewGraph> graph = MakeSyntheticViewGraph(options);
+  EXPECT_TRUE(graph.ok()) << graph.status().ToString();
+  return std::move(graph).value();
+}
+
+// The truth with every camera but `gauge` turned by a random rotation of
+// angle `angle_deg`.
+std::vector<SO3d> Perturbed(const std::vector<SO3d>& truth, double angle_deg, int gauge,
+                            uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<SO3d> result = truth;
+  for (size_t c = 0; c < truth.size(); ++c) {
+    if (static_cast<int>(c) == gauge) continue;
+    const Eigen::Vector3d axis =
+        Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    result[c] = truth[c] * SO3d::Exp(angle_deg * kDeg * axis);
+  }
+  return result;
+}
+
+RotationAveragingResult Average(const std::vector<RelativeRotation>& edges,
+                                const std::vector<SO3d>& initial,
+                                const RotationAveragingOptions& options = {}) {
+  StatusOr<RotationAveragingResult> result = AverageRotations(edges, initial, options);
+  EXPECT_TRUE(result.ok()) << result.status().ToString();
+  return std::move(result).value();
+}
+
+TEST(SyntheticViewGraph, HasTheRequestedShape) {
+  const SyntheticViewGraph graph = MakeGraph(300, 2.0, 0.3);
+  ASSERT_EQ(graph.cam_from_world.size(), 300u);
+  // At least the chain and five neighbours a camera, counted once an edge.
+  EXPECT_GE(graph.edges.size(), 300u * 5 / 2);
+  EXPECT_LE(graph.edges.size(), 300u * 11);
+  int outliers = 0;
+  for (bool outlier : graph.is_outlier) outliers += outlier ? 1 : 0;
+  EXPECT_NEAR(outliers, 0.3 * static_cast<double>(graph.edges.size()), 1.0);
+  // Inlier noise: RMS angle of 2 deg.
+  double sum_sq = 0.0;
+  int inliers = 0;
+  for (size_t e = 0; e < graph.edges.size(); ++e) {
+    if (graph.is_outlier[e]) continue;
+    const RelativeRotation& edge = graph.edges[e];
+    const double angle = AngularDistance(
+        graph.cam_from_world[edge.j] * graph.cam_from_world[edge.i].inverse(), edge.j_from_i);
+    sum_sq += angle * angle;
+    ++inliers;
+  }
+  EXPECT_NEAR(std::sqrt(sum_sq / inliers) / kDeg, 2.0, 0.1);
+}
+
+TEST(AverageRotations, RecoversNoiseFreeRotationsExactly) {
+  const SyntheticViewGraph graph = MakeGraph(200, 0.0, 0.0);
+  const std::vector<SO3d> initial = Perturbed(graph.cam_from_world, 20.0, 0, 3);
+  const RotationAveragingResult result = Average(graph.edges, initial);
+  const RotationErrorStats errors =
+      AlignedRotationErrors(result.cam_from_world, graph.cam_from_world);
+  EXPECT_LT(errors.max_deg, 1e-3);
+  EXPECT_TRUE(result.summary.converged);
+  EXPECT_EQ(result.summary.outlier_edges, 0);
+  EXPECT_GT(result.summary.initial_median_residual_deg, 10.0);
+  EXPECT_LT(result.summary.final_median_residual_deg, 1e-3);
+  EXPECT_FALSE(result.summary.BriefReport().empty());
+}
+
+TEST(AverageRotations, ReachesTheNoiseFloor) {
+  const SyntheticViewGraph graph = MakeGraph(200, 2.0, 0.0);
+  const RotationAveragingResult result = Average(graph.edges, {});
+  const RotationErrorStats ours =
+      AlignedRotationErrors(result.cam_from_world, graph.cam_from_world);
+  // The least-squares optimum on this outlier-free graph is the floor.
+  RotationAveragingOptions l2;
+  l2.loss = RotationLoss::kL2;
+  l2.l1_start = false;
+  const RotationErrorStats floor =
+      AlignedRotationErrors(Average(graph.edges, {}, l2).cam_from_world, graph.cam_from_world);
+  StatusOr<std::vector<SO3d>> chordal = ChordalL2Rotations(graph.edges, 200, 0);
+  ASSERT_TRUE(chordal.ok());
+  const RotationErrorStats chordal_errors = AlignedRotationErrors(*chordal, graph.cam_from_world);
+  EXPECT_LT(ours.median_deg, 1.15 * floor.median_deg);
+  EXPECT_LT(ours.median_deg, 1.15 * chordal_errors.median_deg);
+  // Several edges a camera average the 2 deg edge noise down.
+  EXPECT_LT(ours.median_deg, 1.5);
+  EXPECT_TRUE(result.summary.converged);
+}
+
+TEST(AverageRotations, IsRobustToThirtyPercentOutliers) {
+  const SyntheticViewGraph clean = MakeGraph(200, 2.0, 0.0, 11);
+  const SyntheticViewGraph noisy = MakeGraph(200, 2.0, 0.3, 11);
+  ASSERT_EQ(clean.edges.size(), noisy.edges.size());
+  const RotationErrorStats clean_errors =
+      AlignedRotationErrors(Average(clean.edges, {}).cam_from_world, clean.cam_from_world);
+  const RotationAveragingResult result = Average(noisy.edges, {});
+  const RotationErrorStats ours =
+      AlignedRotationErrors(result.cam_from_world, noisy.cam_from_world);
+  EXPECT_LE(ours.median_deg, 2.0 * clean_errors.median_deg);
+
+  // Chordal L2 on the same edges is pulled far off by the outliers.
+  StatusOr<std::vector<SO3d>> chordal = ChordalL2Rotations(noisy.edges, 200, 0);
+  ASSERT_TRUE(chordal.ok());
+  const RotationErrorStats chordal_errors = AlignedRotationErrors(*chordal, noisy.cam_from_world);
+  EXPECT_GT(chordal_errors.median_deg, 3.0 * ours.median_deg);
+
+  // The edges flagged as outliers are (nearly all) the replaced ones.
+  int flagged = 0, flagged_true = 0, true_outliers = 0;
+  for (size_t e = 0; e < noisy.edges.size(); ++e) {
+    const bool is_flagged = result.edge_residuals_deg[e] > 5.0;
+    flagged += is_flagged;
+    flagged_true += is_flagged && noisy.is_outlier[e];
+    true_outliers += noisy.is_outlier[e];
+    if (is_flagged) {
+      EXPECT_LT(result.edge_weights[e], 0.25);
+    }
+  }
+  EXPECT_EQ(result.summary.outlier_edges, flagged);
+  EXPECT_GE(flagged_true, 0.97 * true_outliers);
+  EXPECT_LE(flagged, true_outliers + 0.02 * static_cast<double>(noisy.edges.size()));
+}
+
+TEST(AverageRotations, KeepsTheGaugeCamera) {
+  const SyntheticViewGraph graph = MakeGraph(80, 2.0, 0.1);
+  RotationAveragingOptions options;
+  options.gauge = 17;
+  const std::vector<SO3d> initial = Perturbed(graph.cam_from_world, 10.0, -1, 5);
+  const RotationAveragingResult result = Average(graph.edges, initial, options);
+  EXPECT_EQ(result.cam_from_world[17].quaternion().coeffs(), initial[17].quaternion().coeffs());
+  // ... while the others moved towards the truth, in the gauge of camera 17.
+  const SO3d world_from_true_world = initial[17].inverse() * graph.cam_from_world[17];
+  double moved = 0.0;
+  for (size_t c = 0; c < initial.size(); ++c) {
+    moved = std::max(moved, AngularDistance(initial[c], result.cam_from_world[c]));
+    EXPECT_LT(
+        AngularDistance(result.cam_from_world[c] * world_from_true_world, graph.cam_from_world[c]) /
+            kDeg,
+        5.0)
+        << c;
+  }
+  EXPECT_GT(moved / kDeg, 5.0);
+}
+
+TEST(AverageRotations, PlainLeastSquaresWithoutL1Start) {
+  const SyntheticViewGraph graph = MakeGraph(100, 0.0, 0.0);
+  RotationAveragingOptions options;
+  options.l1_start = false;
+  options.loss = RotationLoss::kL2;
+  const RotationAveragingResult result =
+      Average(graph.edges, Perturbed(graph.cam_from_world, 15.0, 0, 9), options);
+  EXPECT_EQ(result.summary.l1_iterations, 0);
+  EXPECT_GT(result.summary.irls_iterations, 0);
+  EXPECT_LT(AlignedRotationErrors(result.cam_from_world, graph.cam_from_world).max_deg, 1e-3);
+  for (double w : result.edge_weights) EXPECT_EQ(w, 1.0);
+}
+
+TEST(AverageRotations, SingleCameraAndTwoCameras) {
+  StatusOr<RotationAveragingResult> one = AverageRotations({}, {SO3d()}, {});
+  ASSERT_TRUE(one.ok()) << one.status().ToString();
+  EXPECT_EQ(one->cam_from_world.size(), 1u);
+  RelativeRotation edge;
+  edge.i = 1;
+  edge.j = 0;
+  edge.j_from_i = SO3d::Exp(Eigen::Vector3d(0.3, -0.2, 0.1));
+  const RotationAveragingResult two = Average({edge}, {});
+  EXPECT_LT(AngularDistance(two.cam_from_world[0] * two.cam_from_world[1].inverse(), edge.j_from_i),
+            1e-9);
+}
+
+std::string ErrorOf(const std::vector<RelativeRotation>& edges, const std::vector<SO3d>& initial,
+                    const RotationAveragingOptions& options = {}) {
+  StatusOr<RotationAveragingResult> result = AverageRotations(edges, initial, options);
+  EXPECT_FALSE(result.ok());
+  if (result.ok()) return "";
+  EXPECT_EQ(result.status().code(), StatusCode::kInvalidArgument);
+  return result.status().message();
+}
+
+TEST(AverageRotations, RejectsBadInput) {
+  auto make_edge = [](int i, int j) {
+    RelativeRotation edge;
+    edge.i = i;
+    edge.j = j;
+    return edge;
+  };
+  const std::vector<SO3d> four(4);
+  const std::vector<RelativeRotation> chain = {make_edge(0, 1), make_edge(1, 2), make_edge(2, 3)};
+
+  std::vector<RelativeRotation> edges = chain;
+  edges.push_back(make_edge(2, 4));
+  EXPECT_NE(ErrorOf(edges, four).find("edge 3 (2, 4): camera index out of range"),
+            std::string::npos);
+  edges = chain;
+  edges.push_back(make_edge(-1, 2));
+  EXPECT_NE(ErrorOf(edges, four).find("out of range"), std::string::npos);
+  edges = chain;
+  edges.push_back(make_edge(2, 2));
+  EXPECT_NE(ErrorOf(edges, four).find("itself"), std::string::npos);
+  edges = chain;
+  edges[1].weight = 0.0;
+  EXPECT_NE(ErrorOf(edges, four).find("edge 1 (1, 2): weight"), std::string::npos);
+
+  // Camera 3 in no edge.
+  EXPECT_NE(
+      ErrorOf({make_edge(0, 1), make_edge(1, 2)}, four).find("cameras in no edge: 3 (1 in all)"),
+      std::string::npos);
+  // Two components: {0, 1} and {2, 3}.
+  EXPECT_NE(
+      ErrorOf({make_edge(0, 1), make_edge(2, 3)}, four)
+          .find("disconnected: cameras 2, 3 (2 in all) are not connected to the gauge camera 0"),
+      std::string::npos);
+
+  RotationAveragingOptions options;
+  options.gauge = 4;
+  EXPECT_NE(ErrorOf(chain, four, options).find("gauge camera 4 is out of range"),
+            std::string::npos);
+  options = {};
+  options.robust_sigma_deg = 0.0;
+  EXPECT_NE(ErrorOf(chain, four, options).find("options: robust_sigma_deg"), std::string::npos);
+  options = {};
+  options.max_irls_iterations = -1;
+  EXPECT_NE(ErrorOf(chain, four, options).find("max_irls_iterations"), std::string::npos);
+  EXPECT_NE(ErrorOf({}, {}).find("no edges"), std::string::npos);
+}
+
+TEST(Baselines, ExactOnNoiseFreeGraphs) {
+  const SyntheticViewGraph graph = MakeGraph(100, 0.0, 0.0);
+  StatusOr<std::vector<SO3d>> tree = SpanningTreeRotations(graph.edges, 100, 0);
+  ASSERT_TRUE(tree.ok());
+  EXPECT_LT(AlignedRotationErrors(*tree, graph.cam_from_world).max_deg, 1e-6);
+  StatusOr<std::vector<SO3d>> chordal = ChordalL2Rotations(graph.edges, 100, 0);
+  ASSERT_TRUE(chordal.ok());
+  EXPECT_LT(AlignedRotationErrors(*chordal, graph.cam_from_world).max_deg, 1e-6);
+  StatusOr<CeresRotationAveragingResult> ceres =
+      CeresRobustRotations(graph.edges, Perturbed(graph.cam_from_world, 10.0, 0, 4), {});
+  ASSERT_TRUE(ceres.ok()) << ceres.status().ToString();
+  EXPECT_LT(AlignedRotationErrors(ceres->cam_from_world, graph.cam_from_world).max_deg, 1e-4);
+  // The residuals of the truth are zero.
+  for (double r : RelativeRotationResidualsDeg(graph.edges, graph.cam_from_world)) {
+    EXPECT_LT(r, 1e-6);
+  }
+}
+
+TEST(Baselines, CeresMatchesOursWithoutOutliers) {
+  const SyntheticViewGraph graph = MakeGraph(150, 2.0, 0.0, 21);
+  const RotationErrorStats ours =
+      AlignedRotationErrors(Average(graph.edges, {}).cam_from_world, graph.cam_from_world);
+  StatusOr<std::vector<SO3d>> start = SpanningTreeRotations(graph.edges, 150, 0);
+  ASSERT_TRUE(start.ok());
+  StatusOr<CeresRotationAveragingResult> ceres = CeresRobustRotations(graph.edges, *start, {});
+  ASSERT_TRUE(ceres.ok());
+  const RotationErrorStats theirs =
+      AlignedRotationErrors(ceres->cam_from_world, graph.cam_from_world);
+  EXPECT_NEAR(theirs.median_deg, ours.median_deg, 0.2 * ours.median_deg);
+  EXPECT_FALSE(CeresRobustRotations({}, {SO3d(), SO3d()}, {}).ok());
+}
+
+}  // namespace
+}  // namespace ego
