@@ -34,7 +34,7 @@ namespace ego {
 //   Gauss-Newton on the inliers.
 // * Essential: x_b^T E x_a = 0, E = Hat(t) R, on the normalised image
 //   points x = (x, y, 1). Nister's five-point solver in RANSAC
-//   (cv::findEssentialMat), the pose by cv::recoverPose (cheirality), then
+//   (cv::findEssentialMat, USAC_DEFAULT), the pose by cv::recoverPose (cheirality), then
 //   Gauss-Newton on the Sampson distances of the inliers,
 //     s = x_b^T E x_a / sqrt((E x_a)_1^2 + (E x_a)_2^2 + (E^T x_b)_1^2 + (E^T x_b)_2^2),
 //   over the left perturbation of R and two tangent directions of |t| = 1
@@ -58,10 +58,10 @@ namespace ego {
 // model (the rotation block, marginalised over t for the essential), with s^2
 // the residual variance of the inliers.
 struct PairwiseRotationOptions {
-  int max_features = 500;            // ORB keypoints per image at most.
+  int max_features = 400;            // ORB keypoints per image at most.
   int pyramid_levels = 4;            // ORB scale levels.
   double pyramid_scale = 1.3;        // ORB scale factor between levels.
-  int fast_threshold = 12;           // FAST corner threshold [grey levels].
+  int fast_threshold = 20;           // FAST corner threshold [grey levels].
   double max_ratio = 0.8;            // Lowe's ratio: best / second best distance.
   int max_descriptor_distance = 80;  // Hamming distance of a match at most [bits of 256].
   double ransac_threshold_px = 2.0;  // Inlier threshold of both models [pixels].

@@ -130,6 +130,53 @@ class LaplacianSolver {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
 };
 
+// Re-seats every camera (but the gauge) most of whose edges have residuals
+// above sigma at the rotation R_ij R_i (or R_ij^-1 R_j) its edges agree on
+// most, when more edges agree within sigma than fit it now. Such a camera
+// sits in a wrong basin the robust loss cannot leave (its weights vanish
+// far away); random outliers agree with nothing, so the consensus is its
+// inlier edges'. Returns the number moved.
+int ReseatCameras(const std::vector<RelativeRotation>& edges, const std::vector<double>& residuals,
+                  double sigma, int gauge, std::vector<SO3d>* cam_from_world) {
+  const int num_cameras = static_cast<int>(cam_from_world->size());
+  std::vector<std::vector<int>> incident(num_cameras);
+  for (size_t e = 0; e < edges.size(); ++e) {
+    incident[edges[e].i].push_back(static_cast<int>(e));
+    incident[edges[e].j].push_back(static_cast<int>(e));
+  }
+  int moved = 0;
+  std::vector<SO3d> candidates;
+  for (int c = 0; c < num_cameras; ++c) {
+    if (c == gauge) continue;
+    int fitting = 0;
+    for (int e : incident[c]) fitting += residuals[e] <= sigma ? 1 : 0;
+    if (2 * fitting >= static_cast<int>(incident[c].size())) continue;
+    candidates.clear();
+    for (int e : incident[c]) {
+      const RelativeRotation& edge = edges[e];
+      candidates.push_back(edge.j == c ? edge.j_from_i * (*cam_from_world)[edge.i]
+                                       : edge.j_from_i.inverse() * (*cam_from_world)[edge.j]);
+    }
+    int best_support = 0;
+    size_t best = 0;
+    for (size_t a = 0; a < candidates.size(); ++a) {
+      int support = 0;
+      for (const SO3d& other : candidates) {
+        support += AngularDistance(candidates[a], other) <= sigma ? 1 : 0;
+      }
+      if (support > best_support) {
+        best_support = support;
+        best = a;
+      }
+    }
+    if (best_support >= 2 && best_support > fitting) {
+      (*cam_from_world)[c] = candidates[best];
+      ++moved;
+    }
+  }
+  return moved;
+}
+
 }  // namespace
 
 bool RotationAveragingOptions::Check(std::string* why) const {
@@ -149,17 +196,18 @@ bool RotationAveragingOptions::Check(std::string* why) const {
     return fail("tolerance_deg must be positive");
   }
   if (gauge < 0) return fail("gauge must be a camera index (>= 0)");
+  if (max_reseat_rounds < 0) return fail("max_reseat_rounds must be >= 0");
   return true;
 }
 
 std::string RotationAveragingSummary::BriefReport() const {
   char line[256];
   std::snprintf(line, sizeof(line),
-                "rotavg: %d cams %d edges, L1 %d + IRLS %d it, median residual %.3g -> %.3g deg, "
-                "%d outliers, %s, %.3f s",
-                num_cameras, num_edges, l1_iterations, irls_iterations, initial_median_residual_deg,
-                final_median_residual_deg, outlier_edges, converged ? "converged" : "not converged",
-                time_s);
+                "rotavg: %d cams %d edges, L1 %d + IRLS %d it, %d re-seated, median residual %.3g "
+                "-> %.3g deg, %d outliers, %s, %.3f s",
+                num_cameras, num_edges, l1_iterations, irls_iterations, reseated_cameras,
+                initial_median_residual_deg, final_median_residual_deg, outlier_edges,
+                converged ? "converged" : "not converged", time_s);
   return line;
 }
 
@@ -388,6 +436,17 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
                                       &summary.irls_iterations);
       if (!irls.ok()) return irls.status();
       summary.converged = *irls;
+      for (int round = 0; round < options.max_reseat_rounds; ++round) {
+        const int reseated = ReseatCameras(edges, residuals, sigma, options.gauge, &cam_from_world);
+        if (reseated == 0) break;
+        summary.reseated_cameras += reseated;
+        relinearise();
+        int more = 0;
+        irls = run_phase(options.max_irls_iterations, robust_weight, tolerance, &more);
+        if (!irls.ok()) return irls.status();
+        summary.irls_iterations += more;
+        summary.converged = *irls;
+      }
     }
   } else {
     summary.converged = true;

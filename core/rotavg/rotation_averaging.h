@@ -81,6 +81,12 @@ struct RotationAveragingOptions {
   double l1_epsilon_deg = 0.05;
   // A phase stops when no camera moves by more than this in a step [deg].
   double tolerance_deg = 1e-3;
+  // After the IRLS, cameras most of whose edges are outliers are re-seated at
+  // the rotation most of their edges agree on, and the IRLS runs again (up
+  // to this many rounds; 0: off). Not in Chatterjee-Govindu: it rescues a
+  // camera whose start came through a wrong edge, which the robust loss
+  // alone cannot move (its weights vanish far from the start).
+  int max_reseat_rounds = 2;
   // The camera held fixed (the oldest of a window).
   int gauge = 0;
 
@@ -94,15 +100,16 @@ struct RotationAveragingSummary {
   int num_cameras = 0;
   int num_edges = 0;
   int l1_iterations = 0;
-  int irls_iterations = 0;
+  int irls_iterations = 0;                   // All IRLS steps, those after re-seating included.
+  int reseated_cameras = 0;                  // Over all re-seating rounds.
   double initial_median_residual_deg = 0.0;  // Median edge residual d(R_j R_i^-1, R_ij) [deg].
   double final_median_residual_deg = 0.0;
   int outlier_edges = 0;
   bool converged = false;  // The last phase stopped on tolerance_deg.
   double time_s = 0.0;     // Wall time of AverageRotations.
 
-  // "rotavg: 500 cams 3600 edges, L1 12 + IRLS 9 it, median residual
-  // 35.1 -> 1.9 deg, 1080 outliers, converged, 0.021 s".
+  // "rotavg: 500 cams 3600 edges, L1 12 + IRLS 9 it, 2 re-seated, median
+  // residual 35.1 -> 1.9 deg, 1080 outliers, converged, 0.021 s".
   std::string BriefReport() const;
 };
 

@@ -162,6 +162,35 @@ TEST(AverageRotations, KeepsTheGaugeCamera) {
   EXPECT_GT(moved / kDeg, 5.0);
 }
 
+TEST(AverageRotations, ReseatsACameraStartedThroughAWrongEdge) {
+  SyntheticViewGraph graph = MakeGraph(100, 0.0, 0.0);
+  // Camera 50 starts where a wrong edge puts it: that edge fits exactly,
+  // the others are 120 deg off and their Geman-McClure weights vanish.
+  int wrong = -1;
+  for (size_t e = 0; e < graph.edges.size(); ++e) {
+    if (graph.edges[e].j == 50) {
+      wrong = static_cast<int>(e);
+      break;
+    }
+  }
+  ASSERT_GE(wrong, 0);
+  RelativeRotation& edge = graph.edges[wrong];
+  edge.j_from_i = SO3d::Exp(Eigen::Vector3d(0.0, 120.0 * kDeg, 0.0)) * edge.j_from_i;
+  std::vector<SO3d> initial = graph.cam_from_world;
+  initial[50] = edge.j_from_i * initial[edge.i];
+  RotationAveragingOptions options;
+  options.l1_start = false;
+  options.max_reseat_rounds = 0;
+  const RotationAveragingResult stuck = Average(graph.edges, initial, options);
+  EXPECT_GT(AngularDistance(stuck.cam_from_world[50], graph.cam_from_world[50]) / kDeg, 60.0);
+  options.max_reseat_rounds = 2;
+  const RotationAveragingResult result = Average(graph.edges, initial, options);
+  EXPECT_EQ(result.summary.reseated_cameras, 1);
+  EXPECT_LT(AngularDistance(result.cam_from_world[50], graph.cam_from_world[50]) / kDeg, 1e-3);
+  EXPECT_EQ(result.summary.outlier_edges, 1);
+  EXPECT_GT(result.edge_residuals_deg[wrong], 100.0);
+}
+
 TEST(AverageRotations, PlainLeastSquaresWithoutL1Start) {
   const SyntheticViewGraph graph = MakeGraph(100, 0.0, 0.0);
   RotationAveragingOptions options;
@@ -241,6 +270,9 @@ TEST(AverageRotations, RejectsBadInput) {
   options = {};
   options.max_irls_iterations = -1;
   EXPECT_NE(ErrorOf(chain, four, options).find("max_irls_iterations"), std::string::npos);
+  options = {};
+  options.max_reseat_rounds = -1;
+  EXPECT_NE(ErrorOf(chain, four, options).find("max_reseat_rounds"), std::string::npos);
   EXPECT_NE(ErrorOf({}, {}).find("no edges"), std::string::npos);
 }
 

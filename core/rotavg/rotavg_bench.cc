@@ -76,9 +76,10 @@ int main(int argc, char** argv) {
           ego::AverageRotations(edges, {}, ours_options);
       if (!ours.ok()) return Fail(ours.status());
       char note[128];
-      std::snprintf(note, sizeof(note), "L1 %d + IRLS %d it, %d edges flagged%s",
+      std::snprintf(note, sizeof(note), "L1 %d + IRLS %d it, %d re-seated, %d edges flagged%s",
                     ours->summary.l1_iterations, ours->summary.irls_iterations,
-                    ours->summary.outlier_edges, ours->summary.converged ? "" : ", not converged");
+                    ours->summary.reseated_cameras, ours->summary.outlier_edges,
+                    ours->summary.converged ? "" : ", not converged");
       PrintRow(cameras, edges.size(), fraction, "ours (L1 + IRLS-GM)",
                ego::AlignedRotationErrors(ours->cam_from_world, truth), ours->summary.time_s, note);
 
