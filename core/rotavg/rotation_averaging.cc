@@ -436,7 +436,9 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
                                       &summary.irls_iterations);
       if (!irls.ok()) return irls.status();
       summary.converged = *irls;
-      for (int round = 0; round < options.max_reseat_rounds; ++round) {
+      const int reseat_rounds =
+          options.loss == RotationLoss::kGemanMcClure ? options.max_reseat_rounds : 0;
+      for (int round = 0; round < reseat_rounds; ++round) {
         const int reseated = ReseatCameras(edges, residuals, sigma, options.gauge, &cam_from_world);
         if (reseated == 0) break;
         summary.reseated_cameras += reseated;

@@ -81,11 +81,12 @@ struct RotationAveragingOptions {
   double l1_epsilon_deg = 0.05;
   // A phase stops when no camera moves by more than this in a step [deg].
   double tolerance_deg = 1e-3;
-  // After the IRLS, cameras most of whose edges are outliers are re-seated at
-  // the rotation most of their edges agree on, and the IRLS runs again (up
-  // to this many rounds; 0: off). Not in Chatterjee-Govindu: it rescues a
-  // camera whose start came through a wrong edge, which the robust loss
-  // alone cannot move (its weights vanish far from the start).
+  // After the IRLS, cameras most of whose edges are outliers are re-seated
+  // at the rotation most of their edges agree on, and the IRLS runs again,
+  // up to this many rounds (0: off; only with kGemanMcClure). Not in
+  // Chatterjee-Govindu: it rescues a camera whose start came through a wrong
+  // edge, which the robust loss alone cannot move (its weights vanish far
+  // from the start).
   int max_reseat_rounds = 2;
   // The camera held fixed (the oldest of a window).
   int gauge = 0;
