@@ -12,6 +12,7 @@ egotask_add_library(ego_egomotion
     egomotion_estimator.cc
   PUBLIC_DEPS
     ego_vo
+    ego_loop
     ego_camera
     ego_geometry
     opencv_video

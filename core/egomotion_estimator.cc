@@ -78,7 +78,7 @@ const char* FrameStatusName(FrameStatus status) {
 
 bool EgomotionOptions::Check(std::string* why) const {
   if (!undistort.Check(why) || !tracker.Check(why) || !mapper.Check(why) ||
-      !rotation_prior.Check(why)) {
+      !rotation_prior.Check(why) || !loop.Check(why)) {
     return false;
   }
   if (pyramid_levels < tracker.coarsest_level + 1) {
@@ -109,7 +109,8 @@ std::string EgomotionSummary::BriefReport() const {
   std::ostringstream out;
   out << frames << " frames: " << tracked << " tracked, " << interpolated << " interpolated, "
       << lost << " lost; " << keyframes << " keyframes, " << relocalisations << " relocalisations, "
-      << breaks << " breaks (" << initialization << " start)";
+      << loops << " loops, " << rotation_corrections << " rotation corrections, " << breaks
+      << " breaks (" << initialization << " start)";
   return out.str();
 }
 
@@ -120,7 +121,8 @@ class EgomotionEstimator::Impl {
         undistorter_(std::move(undistorter)),
         options_(options),
         tracker_(options.tracker),
-        mapper_(options.mapper) {}
+        mapper_(options.mapper),
+        loop_closer_(options.loop, undistorter_.working_camera()) {}
 
   ~Impl() { CompletePendingUpdate(); }
 
@@ -145,6 +147,7 @@ class EgomotionEstimator::Impl {
     CompletePendingUpdate();
     // A video that ended before the two-view start succeeded: use what there is.
     if (!initialized_ && !buffer_.empty()) StartFromBuffer(/*force_random=*/true);
+    if (summary_.rotation_corrections > 0) RecomposeFromKeyframes();
     InterpolateLostRuns();
     summary_.tracked = summary_.interpolated = summary_.lost = 0;
     for (const FrameEstimate& e : estimates_) {
@@ -157,7 +160,15 @@ class EgomotionEstimator::Impl {
     return estimates_;
   }
 
-  EgomotionSummary summary() const { return summary_; }
+  EgomotionSummary summary() const {
+    EgomotionSummary summary = summary_;
+    const LoopClosureStats& loops = loop_closer_.stats();
+    summary.loops = loops.loops;
+    summary.loop_edges = loops.edges_used;
+    summary.max_correction_deg = loops.max_correction_deg;
+    summary.time_s["loop_closure"] = loops.time_s;
+    return summary;
+  }
   const PinholeCamera& working_camera() const { return undistorter_.working_camera(); }
 
  private:
@@ -309,6 +320,9 @@ class EgomotionEstimator::Impl {
                     << keyframe->depth.CountValid() << " depth pixels";
     active_.keyframe = std::move(keyframe);
     active_.world_from_keyframe = anchor_;
+    keyframe_poses_[active_.keyframe->id] = anchor_;
+    loop_closer_.AddKeyframe(active_.keyframe->id, reference.timestamp_s, reference.working,
+                             active_.keyframe->histogram, anchor_.rotation(), std::nullopt);
     ++summary_.keyframes;
     tracker_.SetKeyframe(*active_.keyframe);
     initialized_ = true;
@@ -543,6 +557,8 @@ class EgomotionEstimator::Impl {
         last_frame_from_keyframe_ = predicted;
       }
       estimate.world_from_cam = ComposePose(active_.world_from_keyframe, predicted.inverse());
+      estimate.keyframe_id = active_.keyframe->id;
+      estimate.keyframe_from_cam = predicted.inverse();
       estimate.status = FrameStatus::kLost;
       estimate.residual_rms = result.residual_rms;
       estimate.good_fraction = result.good_fraction;
@@ -566,6 +582,8 @@ class EgomotionEstimator::Impl {
     brightness_ = {result.brightness_a, result.brightness_b};
     estimate.world_from_cam =
         ComposePose(active_.world_from_keyframe, frame_from_keyframe.inverse());
+    estimate.keyframe_id = active_.keyframe->id;  // Relocalisation may have changed it.
+    estimate.keyframe_from_cam = frame_from_keyframe.inverse();
     estimate.status = FrameStatus::kTracked;
     estimate.residual_rms = result.residual_rms;
     estimate.good_fraction = result.good_fraction;
@@ -714,14 +732,118 @@ class EgomotionEstimator::Impl {
       world_from_new.set_scale(world_from_new.scale() / mean);
       last_motion_ = SE3d(last_motion_.rotation(), last_motion_.translation() * mean);
     }
+    const int parent_id = active_.keyframe->id;
+    KeepForLoops(*active_.keyframe);
+    EGO_LOG(kDebug) << "keyframe " << keyframe->id << " at frame " << index << " from keyframe "
+                    << parent_id;
     Archive(std::move(active_));
     active_.keyframe = std::move(keyframe);
     active_.world_from_keyframe = world_from_new;
+    keyframe_poses_[active_.keyframe->id] = world_from_new;
     last_frame_from_keyframe_ = SE3d();
     frames_since_keyframe_ = 0;
     ++summary_.keyframes;
-    tracker_.SetKeyframe(*active_.keyframe);
     summary_.time_s["keyframe"] += SecondsSince(start);
+
+    const LocalLoopCloser::LoopMeasurer measure_loop = [this, &pyramid](int old_id) {
+      return MeasureLoop(old_id, *pyramid);
+    };
+    const std::optional<LocalLoopCloser::Correction> correction = loop_closer_.AddKeyframe(
+        active_.keyframe->id, timestamp_s, working, active_.keyframe->histogram,
+        world_from_new.rotation(), parent_id, measure_loop);
+    if (correction) {
+      ApplyCorrection(*correction);
+      if (options_.reinitialize) Reinitialize(*pyramid, parent_id, frame_from_keyframe);
+    }
+    tracker_.SetKeyframe(*active_.keyframe);
+  }
+
+  // Keyframes with their final depth, for loops back to them within the
+  // loop window: a copy of the depth map, the pyramid shared.
+  void KeepForLoops(const Keyframe& keyframe) {
+    if (!options_.loop.detect_loops || !options_.loop.average_rotations) return;
+    loop_keyframes_.push_back(std::make_shared<const Keyframe>(keyframe));
+    while (!loop_keyframes_.empty() &&
+           (loop_keyframes_.front()->timestamp_s < keyframe.timestamp_s - options_.loop.window_s ||
+            static_cast<int>(loop_keyframes_.size()) > options_.loop_keyframes)) {
+      loop_keyframes_.pop_front();
+    }
+  }
+
+  // The rotation of the new keyframe (`pyramid`, the active keyframe) from
+  // the old one by direct tracking against the old keyframe's depth,
+  // starting from the odometry's relative pose.
+  std::optional<LocalLoopCloser::Measurement> MeasureLoop(int old_id, const ImagePyramid& pyramid) {
+    const Keyframe* old = nullptr;
+    for (const auto& k : loop_keyframes_) {
+      if (k->id == old_id) old = k.get();
+    }
+    const auto pose = keyframe_poses_.find(old_id);
+    if (old == nullptr || pose == keyframe_poses_.end()) return std::nullopt;
+    const Clock::time_point start = Clock::now();
+    const Sim3d old_from_new = pose->second.inverse() * active_.world_from_keyframe;
+    const SE3d guess = SE3d(old_from_new.rotation(), old_from_new.translation()).inverse();
+    const TrackingResult result = tracker_.Track(*old, pyramid, guess, brightness_);
+    summary_.time_s["loop_track"] += SecondsSince(start);
+    EGO_LOG(kDebug) << "loop " << old_id << " -> " << active_.keyframe->id << ": "
+                    << result.BriefReport();
+    if (!result.ok ||
+        (typical_residual_ > 0.0 &&
+         result.residual_rms > options_.reacquire_residual_factor * typical_residual_)) {
+      return std::nullopt;
+    }
+    return LocalLoopCloser::Measurement{result.frame_from_keyframe.rotation(),
+                                        options_.loop.direct_loop_sigma_deg};
+  }
+
+  // New rotations of keyframes from rotation averaging; positions stay.
+  void ApplyCorrection(const LocalLoopCloser::Correction& correction) {
+    for (const auto& [id, rotation] : correction.world_from_keyframe) {
+      const auto found = keyframe_poses_.find(id);
+      if (found == keyframe_poses_.end()) continue;
+      Sim3d& pose = found->second;
+      pose = Sim3d(pose.scale(), rotation, pose.translation());
+      if (active_.keyframe->id == id) active_.world_from_keyframe = pose;
+      for (ActiveKeyframe& old : recent_) {
+        if (old.keyframe->id == id) old.world_from_keyframe = pose;
+      }
+    }
+    ++summary_.rotation_corrections;
+  }
+
+  // The paper's re-initialisation: the new keyframe's translation from its
+  // parent re-estimated by one Gauss-Newton step of the direct alignment at
+  // the finest level, from the averaged rotations and the old translation.
+  void Reinitialize(const ImagePyramid& pyramid, int parent_id,
+                    const SE3d& tracked_frame_from_parent) {
+    if (recent_.empty() || recent_.front().keyframe->id != parent_id) return;
+    const Clock::time_point start = Clock::now();
+    const ActiveKeyframe& parent = recent_.front();
+    const SE3d guess(
+        active_.world_from_keyframe.rotation().inverse() * parent.world_from_keyframe.rotation(),
+        tracked_frame_from_parent.translation());
+    const TrackingResult refined = tracker_.RefineTranslation(
+        *parent.keyframe, pyramid, guess, brightness_, options_.tracker.finest_level);
+    if (refined.ok) {
+      const Sim3d from_parent =
+          parent.world_from_keyframe * Sim3d(refined.frame_from_keyframe.inverse());
+      Sim3d pose(active_.world_from_keyframe.scale(), from_parent.rotation(),
+                 from_parent.translation());
+      active_.world_from_keyframe = pose;
+      keyframe_poses_[active_.keyframe->id] = pose;
+      ++summary_.reinitializations;
+    }
+    summary_.time_s["reinitialize"] += SecondsSince(start);
+  }
+
+  // After loop closures: every frame's pose from its keyframe's final pose.
+  void RecomposeFromKeyframes() {
+    for (FrameEstimate& e : estimates_) {
+      if (e.status != FrameStatus::kTracked && e.status != FrameStatus::kLost) continue;
+      const auto found = keyframe_poses_.find(e.keyframe_id);
+      if (found == keyframe_poses_.end()) continue;
+      e.world_from_cam = ComposePose(found->second, e.keyframe_from_cam);
+    }
   }
 
   // Tracking stayed lost: start a new segment at the current frame, anchored
@@ -737,7 +859,8 @@ class EgomotionEstimator::Impl {
     initialized_ = false;
     lost_run_ = 0;
     previous_pyramid_ = nullptr;
-    recent_.clear();  // The new segment has a map (and a scale) of its own.
+    recent_.clear();
+    loop_keyframes_.clear();  // The new segment has a map (and a scale) of its own.
     buffer_.clear();
     reference_ = 0;
     BufferedFrame frame{index, timestamp_s, working, {}};
@@ -781,6 +904,9 @@ class EgomotionEstimator::Impl {
   EgomotionOptions options_;
   DirectTracker tracker_;
   DepthMapper mapper_;
+  LocalLoopCloser loop_closer_;
+  std::map<int, Sim3d> keyframe_poses_;  // world_from_keyframe of every keyframe, by id.
+  std::deque<std::shared_ptr<const Keyframe>> loop_keyframes_;  // Oldest first.
 
   bool initialized_ = false;
   std::vector<BufferedFrame> buffer_;

@@ -12,6 +12,7 @@
 #include "core/camera/camera_model.h"
 #include "core/camera/undistorter.h"
 #include "core/geometry/se3.h"
+#include "core/loop/local_loop_closer.h"
 #include "core/vo/depth_mapper.h"
 #include "core/vo/rotation_aligner.h"
 #include "core/vo/tracker.h"
@@ -75,7 +76,15 @@ struct EgomotionOptions {
   // A frame after lost ones is taken as tracked only with a residual below
   // this times the running mean of the tracked frames' residuals [1].
   double reacquire_residual_factor = 2.0;
-  uint64_t seed = 1;  // For the random depth start.
+  // Short local loop closures and rotation averaging over the keyframes of
+  // the last few seconds (LocalLoopCloser); after a correction, the new
+  // keyframe's translation is re-estimated by one Gauss-Newton step of the
+  // direct alignment at the finest level with the averaged rotation held
+  // (`reinitialize`, the paper's re-initialisation).
+  LoopClosureOptions loop;
+  int loop_keyframes = 32;   // Keyframes kept with their depth for loops, at most.
+  bool reinitialize = true;  // Off: --no-reinit.
+  uint64_t seed = 1;         // For the random depth start.
   // Refine the depth map in a worker thread while the next frame is tracked.
   // Either way frame k is tracked against the depth as refined by frames up
   // to k-2, so the results are the same with and without the thread.
@@ -94,6 +103,9 @@ struct FrameEstimate {
   int segment = 0;             // Increases at each restart.
   double residual_rms = 0.0;   // Of the tracker [grey levels].
   double good_fraction = 0.0;  // Of the tracker [0, 1].
+  // The pose in its keyframe: Finish() composes it with the keyframe's final
+  // pose, which loop closures may have corrected since Process returned.
+  SE3d keyframe_from_cam;
 };
 
 struct EgomotionSummary {
@@ -104,6 +116,11 @@ struct EgomotionSummary {
   int keyframes = 0;
   int breaks = 0;                        // Restarts after tracking was lost.
   int relocalisations = 0;               // Lost frames found again against a recent keyframe.
+  int loops = 0;                         // Loop edges accepted (LoopClosureStats::loops).
+  int loop_edges = 0;                    // Edges over all rotation averaging runs.
+  int rotation_corrections = 0;          // Rotation averaging results applied.
+  int reinitializations = 0;             // Translations re-estimated after a correction.
+  double max_correction_deg = 0.0;       // Largest rotation change of a keyframe [deg].
   std::string initialization;            // "two-view" or "random" (of the first segment).
   std::map<std::string, double> time_s;  // Wall time per stage.
   std::string BriefReport() const;

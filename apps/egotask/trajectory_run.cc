@@ -93,6 +93,17 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
                  "1: everything in one thread; 2: depth mapping in a worker thread (same result)")
       ->check(CLI::Range(1, 2))
       ->capture_default_str();
+  // Ablations of the paper's contribution (section 4).
+  app.add_flag_function(
+      "--no-loop-closure", [options](int64_t) { options->engine.loop.detect_loops = false; },
+      "Do not close short local loops");
+  app.add_flag_function(
+      "--no-rotation-averaging",
+      [options](int64_t) { options->engine.loop.average_rotations = false; },
+      "Do not correct keyframe rotations by rotation averaging (implies no loop corrections)");
+  app.add_flag_function(
+      "--no-reinit", [options](int64_t) { options->engine.reinitialize = false; },
+      "Do not re-estimate the translation after a rotation correction");
 }
 
 StatusOr<TrajectoryRun> ComputeTrajectory(const std::string& input,

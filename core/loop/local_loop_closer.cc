@@ -1,0 +1,260 @@
+#include "core/loop/local_loop_closer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/base/logging.h"
+
+namespace ego {
+namespace {
+
+constexpr double kDegree = M_PI / 180.0;
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Angle between the optical axes of two cameras [deg].
+double ViewAngleDeg(const SO3d& world_from_a, const SO3d& world_from_b) {
+  const Eigen::Vector3d a = world_from_a * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d b = world_from_b * Eigen::Vector3d::UnitZ();
+  return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) / kDegree;
+}
+
+double InverseVariance(double sigma_deg) { return 1.0 / (sigma_deg * sigma_deg); }
+
+}  // namespace
+
+bool LoopClosureOptions::Check(std::string* why) const {
+  if (!(window_s > 0.0) || !(min_loop_gap_s >= 0.0) || min_loop_gap_s >= window_s) {
+    *why = "loop closure: the window must be positive and longer than the loop gap";
+    return false;
+  }
+  if (!(max_view_angle_deg > 0.0) || !(max_histogram_kl > 0.0) || max_loop_candidates < 0) {
+    *why = "loop closure: view angle and histogram distance must be positive, candidates >= 0";
+    return false;
+  }
+  if (!(max_disagreement_deg > 0.0) || !(odometry_sigma_deg >= 0.0) || !(min_2d_sigma_deg > 0.0)) {
+    *why = "loop closure: disagreement and 2D sigma must be positive, odometry sigma >= 0";
+    return false;
+  }
+  return pairwise.Check(why) && averaging.Check(why);
+}
+
+LocalLoopCloser::LocalLoopCloser(const LoopClosureOptions& options, const PinholeCamera& camera)
+    : options_(options), camera_(camera) {}
+
+void LocalLoopCloser::Reset() {
+  nodes_.clear();
+  edges_.clear();
+}
+
+int LocalLoopCloser::ChainLength(int old_id) const {
+  int length = 1;  // To the keyframe being added.
+  bool after = false;
+  for (const Node& node : nodes_) {
+    if (after) ++length;
+    if (node.id == old_id) after = true;
+  }
+  return length;
+}
+
+const LocalLoopCloser::Node* LocalLoopCloser::Find(int id) const {
+  for (const Node& node : nodes_) {
+    if (node.id == id) return &node;
+  }
+  return nullptr;
+}
+
+std::optional<SO3d> LocalLoopCloser::Measure(const Node& from, const Node& to, double* sigma_deg) {
+  const StatusOr<PairwiseRotation> measured =
+      EstimatePairwiseRotation(from.features, to.features, camera_, options_.pairwise);
+  if (!measured.ok()) {
+    ++stats_.rejected;
+    EGO_LOG(kDebug) << "keyframes " << from.id << " -> " << to.id
+                    << ": no 2D rotation: " << measured.status().message();
+    return std::nullopt;
+  }
+  // cam_to_from_cam_from by the odometry, to check the measurement against.
+  const SO3d odometry = to.world_from_keyframe.inverse() * from.world_from_keyframe;
+  const double disagreement_deg = AngularDistance(measured->b_from_a, odometry) / kDegree;
+  EGO_LOG(kDebug) << "keyframes " << from.id << " -> " << to.id << ": 2D rotation "
+                  << measured->b_from_a.Log().norm() / kDegree << " deg ["
+                  << measured->b_from_a.Log().transpose() << "], " << measured->inliers << "/"
+                  << measured->matches << " inliers, sigma " << measured->sigma_deg << " deg, "
+                  << PairwiseModelName(measured->model) << ", " << disagreement_deg
+                  << " deg from the odometry";
+  if (disagreement_deg > options_.max_disagreement_deg) {
+    ++stats_.rejected;
+    return std::nullopt;
+  }
+  *sigma_deg = std::max(options_.sigma_2d_factor * measured->sigma_deg, options_.min_2d_sigma_deg);
+  return measured->b_from_a;
+}
+
+std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
+    int id, double timestamp_s, const cv::Mat& image, const IntensityHistogram& histogram,
+    const SO3d& world_from_keyframe, std::optional<int> parent_id,
+    const LoopMeasurer& measure_loop) {
+  const auto start = std::chrono::steady_clock::now();
+  ++stats_.keyframes;
+  if (!parent_id || Find(*parent_id) == nullptr) Reset();
+
+  // Keyframes older than the window leave it, with their edges.
+  while (!nodes_.empty() && nodes_.front().timestamp_s < timestamp_s - options_.window_s) {
+    const int old = nodes_.front().id;
+    nodes_.pop_front();
+    edges_.erase(std::remove_if(edges_.begin(), edges_.end(),
+                                [old](const Edge& e) { return e.from == old || e.to == old; }),
+                 edges_.end());
+  }
+  // The parent may just have left the window: then the chain restarts here.
+  const Node* parent = parent_id ? Find(*parent_id) : nullptr;
+  if (parent == nullptr) Reset();
+
+  Node node{id, timestamp_s, {}, histogram, world_from_keyframe};
+  // Averaging runs when a loop closes: without either, 2D rotations are not needed.
+  const bool measure = options_.detect_loops && options_.average_rotations;
+  const bool use_2d = measure && (options_.loop_2d || options_.consecutive_edges);
+  if (use_2d) node.features = ExtractPairwiseFeatures(image, options_.pairwise);
+  if (parent != nullptr) {
+    // The odometry's relative rotation, always; the 2D one when it agrees.
+    const SO3d odometry = node.world_from_keyframe.inverse() * parent->world_from_keyframe;
+    if (options_.odometry_sigma_deg > 0.0) {
+      edges_.push_back({parent->id, id, odometry, InverseVariance(options_.odometry_sigma_deg)});
+    }
+    double sigma_deg = 0.0;
+    if (options_.consecutive_edges && use_2d) {
+      if (const std::optional<SO3d> measured = Measure(*parent, node, &sigma_deg)) {
+        edges_.push_back({parent->id, id, *measured, InverseVariance(sigma_deg)});
+        ++stats_.consecutive_edges;
+      }
+    }
+  }
+
+  // Loop candidates: older keyframes of the window looking the same way
+  // with a similar intensity histogram, most similar view first.
+  int loops = 0;
+  int significant = 0;  // Loops that show drift.
+  if (measure && options_.max_loop_candidates > 0) {
+    struct Candidate {
+      double angle_deg;
+      const Node* node;
+    };
+    std::vector<Candidate> candidates;
+    for (const Node& old : nodes_) {
+      if (old.timestamp_s > timestamp_s - options_.min_loop_gap_s) continue;
+      const double angle_deg = ViewAngleDeg(old.world_from_keyframe, node.world_from_keyframe);
+      if (angle_deg > options_.max_view_angle_deg) continue;
+      if (SymmetricKlDivergence(old.histogram, node.histogram) > options_.max_histogram_kl) {
+        continue;
+      }
+      candidates.push_back({angle_deg, &old});
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& a, const Candidate& b) { return a.angle_deg < b.angle_deg; });
+    if (static_cast<int>(candidates.size()) > options_.max_loop_candidates) {
+      candidates.resize(static_cast<size_t>(options_.max_loop_candidates));
+    }
+    for (const Candidate& candidate : candidates) {
+      ++stats_.candidates;
+      std::optional<Measurement> measured;
+      if (measure_loop) measured = measure_loop(candidate.node->id);
+      if (measured) {
+        const SO3d odometry =
+            node.world_from_keyframe.inverse() * candidate.node->world_from_keyframe;
+        const double disagreement_deg = AngularDistance(measured->to_from_from, odometry) / kDegree;
+        EGO_LOG(kDebug) << "keyframes " << candidate.node->id << " -> " << id << ": direct loop ["
+                        << measured->to_from_from.Log().transpose() << "], " << disagreement_deg
+                        << " deg from the odometry";
+        if (disagreement_deg > options_.max_disagreement_deg) {
+          ++stats_.rejected;
+          measured.reset();
+        }
+      } else if (options_.loop_2d) {
+        double sigma_deg = 0.0;
+        if (const std::optional<SO3d> rotation = Measure(*candidate.node, node, &sigma_deg)) {
+          measured = Measurement{*rotation, sigma_deg};
+        }
+      }
+      if (measured) {
+        edges_.push_back(
+            {candidate.node->id, id, measured->to_from_from, InverseVariance(measured->sigma_deg)});
+        ++loops;
+        ++stats_.loops;
+        // Drift shows as a disagreement larger than the odometry chain's and
+        // the loop's noise explain; below that a correction would only add
+        // the loop's noise to the rotations.
+        const SO3d odometry =
+            node.world_from_keyframe.inverse() * candidate.node->world_from_keyframe;
+        const double disagreement_deg = AngularDistance(measured->to_from_from, odometry) / kDegree;
+        const double chain = static_cast<double>(ChainLength(candidate.node->id));
+        const double expected_deg =
+            std::sqrt(chain * options_.odometry_sigma_deg * options_.odometry_sigma_deg +
+                      measured->sigma_deg * measured->sigma_deg);
+        if (disagreement_deg > options_.min_drift_sigmas * expected_deg) ++significant;
+      }
+    }
+  }
+  nodes_.push_back(std::move(node));
+
+  std::optional<Correction> correction;
+  if (significant > 0 && options_.average_rotations) correction = Average(loops);
+  stats_.time_s += SecondsSince(start);
+  return correction;
+}
+
+std::optional<LocalLoopCloser::Correction> LocalLoopCloser::Average(int loops) {
+  // Cameras are the window's keyframes, oldest first (the gauge); the
+  // averaging works on cam_from_world.
+  std::vector<SO3d> initial;
+  initial.reserve(nodes_.size());
+  for (const Node& node : nodes_) initial.push_back(node.world_from_keyframe.inverse());
+  auto index_of = [this](int id) {
+    for (size_t k = 0; k < nodes_.size(); ++k) {
+      if (nodes_[k].id == id) return static_cast<int>(k);
+    }
+    return -1;
+  };
+  std::vector<RelativeRotation> edges;
+  edges.reserve(edges_.size());
+  for (const Edge& e : edges_) {
+    const int i = index_of(e.from);
+    const int j = index_of(e.to);
+    if (i < 0 || j < 0) continue;
+    RelativeRotation edge;
+    edge.i = i;
+    edge.j = j;
+    edge.j_from_i = e.to_from_from;
+    edge.weight = e.weight;
+    edges.push_back(edge);
+  }
+  RotationAveragingOptions averaging = options_.averaging;
+  averaging.gauge = 0;
+  const StatusOr<RotationAveragingResult> result = AverageRotations(edges, initial, averaging);
+  if (!result.ok()) {
+    EGO_LOG(kDebug) << "rotation averaging over " << nodes_.size()
+                    << " keyframes failed: " << result.status().message();
+    return std::nullopt;
+  }
+  Correction correction;
+  correction.loops = loops;
+  double largest_deg = 0.0;
+  for (size_t k = 0; k < nodes_.size(); ++k) {
+    const SO3d world_from_keyframe = result->cam_from_world[k].inverse();
+    largest_deg = std::max(
+        largest_deg, AngularDistance(world_from_keyframe, nodes_[k].world_from_keyframe) / kDegree);
+    nodes_[k].world_from_keyframe = world_from_keyframe;
+    correction.world_from_keyframe.push_back({nodes_[k].id, world_from_keyframe});
+  }
+  ++stats_.averagings;
+  stats_.edges_used += static_cast<int>(edges.size());
+  stats_.max_correction_deg = std::max(stats_.max_correction_deg, largest_deg);
+  EGO_LOG(kDebug) << "rotation averaging: " << nodes_.size() << " keyframes, " << edges.size()
+                  << " edges (" << loops << " new loops); largest change " << largest_deg
+                  << " deg; " << result->summary.BriefReport();
+  return correction;
+}
+
+}  // namespace ego

@@ -1,0 +1,147 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <deque>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/camera/pinhole_camera.h"
+#include "core/geometry/so3.h"
+#include "core/image/histogram.h"
+#include "core/loop/pairwise_rotation.h"
+#include "core/rotavg/rotation_averaging.h"
+
+namespace ego {
+
+// Short local loop closures with rotation averaging (Patra et al. 2017,
+// section 4). The head sweeps left and right, so a new keyframe often looks
+// the way a keyframe of a few seconds ago did. Such pairs, and every pair of
+// consecutive keyframes, get a depth-free relative rotation from image
+// correspondences (EstimatePairwiseRotation); together with the odometry's
+// own relative rotations they form a view graph over the keyframes of the
+// last `window_s` seconds, whose absolute rotations are re-estimated by
+// robust rotation averaging (AverageRotations) whenever a loop closes. The
+// oldest keyframe of the window holds the gauge, so the correction never
+// moves what lies before the window.
+struct LoopClosureOptions {
+  bool detect_loops = true;       // Off: --no-loop-closure.
+  bool average_rotations = true;  // Off: --no-rotation-averaging.
+  // Depth-free 2D rotations (EstimatePairwiseRotation) for loops that the
+  // engine's measurement does not give, and between consecutive keyframes.
+  // Off by default: on our benchmarks they are 10-30 times noisier than the
+  // odometry's rotations (docs/egomotion.md, "Loop closure").
+  bool loop_2d = false;
+  bool consecutive_edges = false;
+  double window_s = 10.0;            // Keyframes kept for loop search [s].
+  double min_loop_gap_s = 1.5;       // A loop joins keyframes at least this far apart [s].
+  double max_view_angle_deg = 30.0;  // Between the optical axes of a loop pair [deg].
+  double max_histogram_kl = 0.5;     // Symmetric KL of the intensity histograms [nats].
+  int max_loop_candidates = 2;       // Verified per new keyframe, most similar view first.
+  // A 2D rotation that disagrees with the odometry by more than this is not
+  // used (a wrong match, or a repeated texture) [deg].
+  double max_disagreement_deg = 3.0;
+  // Edges are weighted by their inverse variance [deg^-2]: an odometry edge
+  // (the tracked relative rotation of consecutive keyframes) has this sigma,
+  // a 2D edge the larger of its own estimate and min_2d_sigma_deg (the
+  // feature noise model alone is optimistic: matches on a moving walker's
+  // view are biased by parallax and blur). 0 leaves odometry edges out.
+  double odometry_sigma_deg = 0.1;
+  double direct_loop_sigma_deg = 0.4;
+  // Rotation averaging runs when a loop disagrees with the odometry by more
+  // than this many sigmas of the odometry chain and the loop together
+  // (drift); a smaller disagreement is noise, which a correction would add.
+  double min_drift_sigmas = 2.0;  // Of a loop measured by the engine's tracker [deg].
+  double min_2d_sigma_deg = 0.5;
+  double sigma_2d_factor = 4.0;  // Applied to the 2D estimate's own sigma [1].
+  PairwiseRotationOptions pairwise;
+  RotationAveragingOptions averaging;
+
+  bool Check(std::string* why) const;
+};
+
+struct LoopClosureStats {
+  int keyframes = 0;                // Added.
+  int candidates = 0;               // Loop candidates verified.
+  int loops = 0;                    // Loop edges accepted.
+  int consecutive_edges = 0;        // 2D edges between consecutive keyframes accepted.
+  int rejected = 0;                 // 2D estimates that failed or disagreed with the odometry.
+  int averagings = 0;               // Rotation averaging runs whose result was applied.
+  int edges_used = 0;               // Edges over all those runs.
+  double max_correction_deg = 0.0;  // Largest rotation change of a keyframe.
+  double time_s = 0.0;
+};
+
+class LocalLoopCloser {
+ public:
+  LocalLoopCloser(const LoopClosureOptions& options, const PinholeCamera& camera);
+
+  // New world rotations of keyframes (by id), after rotation averaging.
+  struct Correction {
+    std::vector<std::pair<int, SO3d>> world_from_keyframe;
+    int loops = 0;  // Loop edges that led to it.
+  };
+
+  // Adds keyframe `id` (its CV_8UC1 working image and intensity histogram,
+  // the odometry's world rotation) created from keyframe `parent_id` (none
+  // at the start of a segment: the graph starts afresh). Returns the new
+  // rotations of the window's keyframes when a loop closed and averaging
+  // changed them; the caller applies them to its poses.
+  //
+  // A loop candidate is measured by `measure_loop` when given (the engine
+  // tracks the new keyframe against the old one's depth map, as accurate as
+  // the odometry itself) and, when that gives nothing, by the depth-free 2D
+  // rotation if `loop_2d` is on. The callback gets the old keyframe's id and
+  // returns cam_new_from_cam_old with its sigma [deg].
+  struct Measurement {
+    SO3d to_from_from;
+    double sigma_deg = 0.0;
+  };
+  using LoopMeasurer = std::function<std::optional<Measurement>(int old_id)>;
+  std::optional<Correction> AddKeyframe(int id, double timestamp_s, const cv::Mat& image,
+                                        const IntensityHistogram& histogram,
+                                        const SO3d& world_from_keyframe,
+                                        std::optional<int> parent_id,
+                                        const LoopMeasurer& measure_loop = nullptr);
+
+  // Forgets every keyframe (a new segment with a map of its own).
+  void Reset();
+
+  const LoopClosureStats& stats() const { return stats_; }
+  int num_keyframes() const { return static_cast<int>(nodes_.size()); }
+
+ private:
+  struct Node {
+    int id = -1;
+    double timestamp_s = 0.0;
+    PairwiseFeatures features;  // Of its working image, for every pair it is in.
+    IntensityHistogram histogram;
+    SO3d world_from_keyframe;
+  };
+  struct Edge {
+    int from = -1;  // Node ids; j_from_i maps camera `from` to camera `to`.
+    int to = -1;
+    SO3d to_from_from;
+    double weight = 1.0;
+  };
+
+  const Node* Find(int id) const;
+  // Odometry edges from keyframe `old_id` to the one being added.
+  int ChainLength(int old_id) const;
+  // The 2D rotation to_from_from if it is measured and agrees with the
+  // odometry's; counts the outcome.
+  // Sets *sigma_deg to the measurement's sigma.
+  std::optional<SO3d> Measure(const Node& from, const Node& to, double* sigma_deg);
+  std::optional<Correction> Average(int loops);
+
+  LoopClosureOptions options_;
+  PinholeCamera camera_;
+  std::deque<Node> nodes_;  // Oldest first.
+  std::vector<Edge> edges_;
+  LoopClosureStats stats_;
+};
+
+}  // namespace ego
