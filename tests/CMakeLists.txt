@@ -5,3 +5,7 @@ egotask_add_test(egomotion_cli_test SRCS egomotion_cli_test.cc DEPS ego_datasets
 egotask_add_test(synth_test SRCS synth_test.cc DEPS ego_datasets ego_synth nlohmann_json::nlohmann_json TIMEOUT 600)
 egotask_add_test(gaze_cli_test SRCS gaze_cli_test.cc DEPS ego_datasets)
 egotask_add_test(report_cli_test SRCS report_cli_test.cc DEPS nlohmann_json::nlohmann_json TIMEOUT 300)
+
+# Pairwise rotations on the real GoPro clip of ../shared/data (scripts/bench/pairwise_rotation.sh).
+egotask_add_executable(pairwise_rotation_real_bench SRCS pairwise_rotation_real_bench.cc
+  DEPS ego_loop ego_datasets CLI11::CLI11)

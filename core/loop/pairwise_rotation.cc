@@ -128,8 +128,8 @@ ModelFit FitRotation(const std::vector<Match>& matches, const PinholeCamera& cam
   std::uniform_int_distribution<int> pick(0, n - 1);
   size_t best_count = 0;
   SO3d best;
-  int needed = options.max_ransac_iterations;
-  for (int it = 0; it < std::min(needed, options.max_ransac_iterations); ++it) {
+  int needed = options.max_rotation_ransac_iterations;
+  for (int it = 0; it < std::min(needed, options.max_rotation_ransac_iterations); ++it) {
     const int first = pick(*rng);
     const int second = pick(*rng);
     if (first == second) continue;
@@ -321,6 +321,9 @@ bool PairwiseRotationOptions::Check(std::string* why) const {
     return fail("ransac_confidence must be in (0, 1)");
   }
   if (max_ransac_iterations < 1) return fail("max_ransac_iterations must be >= 1");
+  if (max_rotation_ransac_iterations < 1) {
+    return fail("max_rotation_ransac_iterations must be >= 1");
+  }
   if (!(min_rotation_inlier_ratio > 0.0 && min_rotation_inlier_ratio <= 1.0)) {
     return fail("min_rotation_inlier_ratio must be in (0, 1]");
   }

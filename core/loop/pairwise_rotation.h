@@ -58,7 +58,7 @@ namespace ego {
 // model (the rotation block, marginalised over t for the essential), with s^2
 // the residual variance of the inliers.
 struct PairwiseRotationOptions {
-  int max_features = 400;            // ORB keypoints per image at most.
+  int max_features = 600;            // ORB keypoints per image at most.
   int pyramid_levels = 4;            // ORB scale levels.
   double pyramid_scale = 1.3;        // ORB scale factor between levels.
   int fast_threshold = 20;           // FAST corner threshold [grey levels].
@@ -66,7 +66,10 @@ struct PairwiseRotationOptions {
   int max_descriptor_distance = 80;  // Hamming distance of a match at most [bits of 256].
   double ransac_threshold_px = 2.0;  // Inlier threshold of both models [pixels].
   double ransac_confidence = 0.999;
-  int max_ransac_iterations = 1000;
+  int max_ransac_iterations = 1000;  // Essential model (five-point samples).
+  // Rotation model (two-point samples): 200 find an all-inlier pair with
+  // 99.9% probability down to 19% inliers.
+  int max_rotation_ransac_iterations = 200;
   // The rotation-only model wins with at least this fraction of the
   // essential model's inliers [1].
   double min_rotation_inlier_ratio = 0.9;
