@@ -126,7 +126,8 @@ struct RotationAveragingResult {
 // are 0 .. max index of the edges and start from SpanningTreeRotations.
 // Errors (kInvalidArgument): options invalid, an edge index out of range or
 // i == j, a non-positive weight, cameras in no edge or not connected to the
-// gauge camera (the message names them).
+// gauge camera (the message names them); kInternal when a reweighted
+// system cannot be factorised (weights underflowing on a degenerate graph).
 StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRotation>& edges,
                                                    const std::vector<SO3d>& initial_cam_from_world,
                                                    const RotationAveragingOptions& options);
