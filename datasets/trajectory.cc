@@ -329,6 +329,11 @@ Json SummaryToJson(const TrajectorySummary& summary) {
   json["partial"] = summary.partial;
   json["breaks"] = summary.breaks;
   json["segments"] = summary.segments;
+  if (summary.loops) {
+    json["loops"] = {{"found", summary.loops->found},
+                     {"edges", summary.loops->edges},
+                     {"corrections", summary.loops->corrections}};
+  }
   if (!summary.initialization.empty()) json["initialization"] = summary.initialization;
   json["source"] = summary.source;
   json["trajectory"] = summary.trajectory;
@@ -357,6 +362,12 @@ StatusOr<TrajectorySummary> SummaryFromJson(const std::string& path, const Json&
   summary.partial = json.at("partial").get<bool>();
   summary.breaks = json.value("breaks", int64_t{0});
   summary.segments = json.value("segments", int64_t{1});
+  if (json.contains("loops")) {
+    const Json& loops = json.at("loops");
+    if (!loops.is_object()) return DataLossError(path + ": \"loops\" is not an object");
+    summary.loops = LoopSummary{loops.value("found", int64_t{0}), loops.value("edges", int64_t{0}),
+                                loops.value("corrections", int64_t{0})};
+  }
   summary.initialization = json.value("initialization", std::string());
   summary.source = json.at("source").get<std::string>();
   summary.trajectory = json.value("trajectory", std::string());

@@ -104,6 +104,14 @@ struct FrameRecord {
   std::optional<double> quality;
 };
 
+// Loop closures of a run: candidate loops found, constraint edges added to
+// the keyframe graph, and pose-graph corrections applied.
+struct LoopSummary {
+  int64_t found = 0;
+  int64_t edges = 0;
+  int64_t corrections = 0;
+};
+
 // What a trajectory run produced, written beside the TUM file.
 struct TrajectorySummary {
   static constexpr const char* kFormat = "egotask.trajectory_summary/1";
@@ -126,6 +134,9 @@ struct TrajectorySummary {
   // the failure the method exists to remove).
   int64_t breaks = 0;
   int64_t segments = 1;
+  // Loop closures, when the engine reported them ("loops" in JSON; absent in
+  // files written before loop closure, and then empty here).
+  std::optional<LoopSummary> loops;
   std::string initialization;  // How the engine started: "two-view" or "random".
   std::string source;          // The input the trajectory was computed from (video path).
   std::string trajectory;      // The TUM file this summary describes.

@@ -445,6 +445,7 @@ TEST_F(TrajectoryTest, SummaryCountsAndJson) {
   EXPECT_EQ(json["per_frame"][2]["status"], "lost");
   EXPECT_TRUE(json["per_frame"][2]["quality"].is_null());
   EXPECT_EQ(json["per_frame"][3]["keyframe"], 1);
+  EXPECT_FALSE(json.contains("loops"));  // Not reported: not written.
 
   const StatusOr<TrajectorySummary> read = ReadTrajectorySummaryJson(path);
   ASSERT_TRUE(read.ok()) << read.status().ToString();
@@ -459,6 +460,45 @@ TEST_F(TrajectoryTest, SummaryCountsAndJson) {
   EXPECT_EQ(read->per_frame[3].status, PoseStatus::kInterpolated);
   EXPECT_FALSE(read->per_frame[2].quality.has_value());
   EXPECT_EQ(read->per_frame[4].quality, 1.0);
+  EXPECT_FALSE(read->loops.has_value());
+}
+
+TEST_F(TrajectoryTest, SummaryLoopsRoundTripAndMayBeAbsent) {
+  TrajectorySummary summary = SummarizeTrajectory(TrajectoryWithStatuses());
+  summary.source = "walk.mp4";
+  summary.loops = LoopSummary{3, 5, 2};
+  const std::string path = (dir_ / "loops.summary.json").string();
+  ASSERT_TRUE(WriteTrajectorySummaryJson(path, summary).ok());
+  const nlohmann::json json = nlohmann::json::parse(ReadAll(path));
+  EXPECT_EQ(json["loops"]["found"], 3);
+  EXPECT_EQ(json["loops"]["edges"], 5);
+  EXPECT_EQ(json["loops"]["corrections"], 2);
+  const StatusOr<TrajectorySummary> read = ReadTrajectorySummaryJson(path);
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  ASSERT_TRUE(read->loops.has_value());
+  EXPECT_EQ(read->loops->found, 3);
+  EXPECT_EQ(read->loops->edges, 5);
+  EXPECT_EQ(read->loops->corrections, 2);
+
+  // Older files have no "loops"; a partial object counts the missing as 0.
+  const std::string head =
+      R"json({"format": "egotask.trajectory_summary/1", "frames": 1, "tracked": 1, )json"
+      R"json("interpolated": 0, "lost": 0, "keyframes": 1, "scale": "arbitrary (monocular)", )json"
+      R"json("duration_s": 0, "path_length": 0, "partial": false, "source": "v.mp4")json";
+  const StatusOr<TrajectorySummary> old = ReadTrajectorySummaryJson(Write("old.json", head + "}"));
+  ASSERT_TRUE(old.ok()) << old.status().ToString();
+  EXPECT_FALSE(old->loops.has_value());
+  const StatusOr<TrajectorySummary> some =
+      ReadTrajectorySummaryJson(Write("some.json", head + R"(, "loops": {"found": 4}})"));
+  ASSERT_TRUE(some.ok()) << some.status().ToString();
+  ASSERT_TRUE(some->loops.has_value());
+  EXPECT_EQ(some->loops->found, 4);
+  EXPECT_EQ(some->loops->edges, 0);
+  for (const char* bad : {R"(, "loops": 3})", R"(, "loops": {"found": "many"}})"}) {
+    const StatusOr<TrajectorySummary> wrong =
+        ReadTrajectorySummaryJson(Write("bad.json", head + bad));
+    EXPECT_EQ(wrong.status().code(), StatusCode::kDataLoss) << bad;
+  }
 }
 
 TEST_F(TrajectoryTest, SummaryReaderRejectsOtherFiles) {

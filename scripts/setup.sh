@@ -14,6 +14,7 @@ PACKAGES=(
   libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
   libgtest-dev libgmock-dev
   ffmpeg          # ffprobe/ffmpeg: reference numbers in tests and benchmarks only
+  chromium chromium-driver curl  # the report page test in a headless browser (tests/report_browser_test.cc)
 )
 
 build=1

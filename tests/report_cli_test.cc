@@ -93,6 +93,15 @@ TEST_F(ReportCliTest, WritesEveryFileAndAPageOfRelativeLinks) {
   }
   EXPECT_NE(html.find("<video"), std::string::npos);
   EXPECT_NE(html.find("keyframes"), std::string::npos);
+  // "loops closed": the engine's count when its summary has one, else a dash.
+  const nlohmann::json trajectory_summary =
+      nlohmann::json::parse(ReadText(out / "trajectory.summary.json"));
+  const std::string loops_row =
+      trajectory_summary.contains("loops")
+          ? "<th>loops closed</th><td>" +
+                std::to_string(trajectory_summary["loops"]["found"].get<int64_t>()) + " ("
+          : std::string("<th>loops closed</th><td>\u2014");
+  EXPECT_NE(html.find(loops_row), std::string::npos) << loops_row;
   EXPECT_NE(html.find("time: egomotion"), std::string::npos);
   // No temporary files left behind.
   for (const auto& entry : fs::directory_iterator(out)) {

@@ -290,6 +290,11 @@ int Report(ReportArgs args) {
                      ", interpolated " + std::to_string(summary.interpolated) + ", lost " +
                      std::to_string(summary.lost) + ")"},
       {"keyframes", std::to_string(summary.keyframes)},
+      {"loops closed", summary.loops
+                           ? std::to_string(summary.loops->found) + " (" +
+                                 std::to_string(summary.loops->edges) + " edges, " +
+                                 std::to_string(summary.loops->corrections) + " corrections)"
+                           : "\u2014 (not reported by the engine)"},
       {"breaks", std::to_string(summary.breaks)},
       {"segments", std::to_string(segment->segments.size()) + " (segment), " +
                        std::to_string(stairs->segments.size()) + " (stairs)"},
