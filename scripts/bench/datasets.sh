@@ -9,6 +9,10 @@
 #   scripts/bench/datasets.sh                  # FRAMES=150 frames a sample (320x240)
 #   WORK=out/datasets scripts/bench/datasets.sh
 set -euo pipefail
+case "${1:-}" in
+  -h | --help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;;
+  ?*) echo "datasets.sh: no arguments (FRAMES, SHARED and WORK come from the environment)" >&2; exit 2 ;;
+esac
 cd "$(dirname "$0")/../.."
 BIN=${EGOTASK_BUILD_DIR:-build}/bin/egotask
 [ -x "$BIN" ] || { echo "datasets.sh: build first (scripts/build.sh)" >&2; exit 1; }

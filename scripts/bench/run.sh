@@ -169,7 +169,8 @@ for name in ["run"] + [n for n in headings if n != "run"]:
         nxt = re.search(r"^## ", doc[m.end():], re.M)
         section_end = m.end() + nxt.start() if nxt else len(doc)
         insert = doc.find("```\n\n", m.end(), section_end)
-        at = insert + 4 if insert >= 0 else m.end() + 1
+        # Without a command block: at the end of the section.
+        at = insert + 4 if insert >= 0 else section_end
         doc = doc[:at] + "\n### Latest run (scripts/bench/run.sh)\n\n" + block + "\n\n" + doc[at:]
     else:
         doc = doc.rstrip("\n") + "\n\n" + titles.get(name, "## " + name) + "\n\n" + block + "\n"

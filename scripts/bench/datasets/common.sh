@@ -2,6 +2,10 @@
 # folder, and one table row a sequence ('egotask report' on it, then 'egotask
 # eval traj' against its ground truth and the activity labels when it has them).
 set -euo pipefail
+# --help: the comment block at the top of the script.
+case "${1:-}" in
+  -h | --help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;;
+esac
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
 BIN=${EGOTASK_BIN:-$ROOT/${EGOTASK_BUILD_DIR:-build}/bin/egotask}
 SCRIPT=$(basename "$0")
