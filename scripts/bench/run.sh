@@ -52,15 +52,15 @@ quick_env() {
   case $1 in
     decode) echo "RUNS=3" ;;
     synth) echo "" ;;
-    egomotion) echo "FRAMES=300 SEEDS=1" ;;
+    egomotion) echo "FRAMES=200 SEEDS=1" ;;
     loops | rotavg) echo "FRAMES=300 SEEDS=1 QUICK=1" ;;
     activity) echo "TRAIN_SEEDS=\"1 2\" TEST_SEEDS=11 FRAMES=900" ;;
-    gaze) echo "SEEDS=\"1 2\" FRAMES=900" ;;
-    fastforward) echo "FRAMES=300 SEEDS=1" ;;
+    gaze) echo "SEEDS=1 FRAMES=900" ;;
+    fastforward) echo "FRAMES=300 SEEDS=1 SPEEDUPS=10" ;;
     datasets) echo "FRAMES=150" ;;
   esac
 }
-quick_args() { [ "$1" = synth ] && echo 150 || true; }
+quick_args() { [ "$1" = synth ] && echo 100 || true; }
 full_env() {
   case $1 in
     decode) echo "RUNS=5" ;;
