@@ -181,6 +181,13 @@ StatusOr<TrajectoryRun> ComputeTrajectory(const std::string& input,
   run.summary.breaks = run.engine.breaks;
   run.summary.segments = run.engine.breaks + 1;
   run.summary.initialization = run.engine.initialization;
+  if (options.engine.loop.detect_loops && options.engine.loop.average_rotations) {
+    LoopSummary loops;
+    loops.found = run.engine.loops;
+    loops.edges = run.engine.loop_edges;
+    loops.corrections = run.engine.rotation_corrections;
+    run.summary.loops = loops;
+  }
   run.summary.timing_s = run.engine.time_s;
   run.summary.timing_s["wall"] = run.elapsed_s;
   return run;
