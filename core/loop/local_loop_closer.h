@@ -54,7 +54,7 @@ struct LoopClosureOptions {
   // Rotation averaging runs when a loop disagrees with the odometry by more
   // than this many sigmas of the odometry chain and the loop together
   // (drift); a smaller disagreement is noise, which a correction would add.
-  double min_drift_sigmas = 2.0;  // Of a loop measured by the engine's tracker [deg].
+  double min_drift_sigmas = 4.0;  // Of a loop measured by the engine's tracker [deg].
   double min_2d_sigma_deg = 0.5;
   double sigma_2d_factor = 4.0;  // Applied to the 2D estimate's own sigma [1].
   PairwiseRotationOptions pairwise;

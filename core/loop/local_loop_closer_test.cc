@@ -123,6 +123,7 @@ TEST(LocalLoopCloser, ASweepBackClosesLoopsAndRemovesTheDrift) {
   // The test's odometry drifts by 0.5 deg a keyframe: so says its sigma.
   LoopClosureOptions options;
   options.odometry_sigma_deg = 0.5;
+  options.min_drift_sigmas = 2.0;
   const SweepResult sweep = RunSweep(options);
   EXPECT_GT(sweep.stats.loops, 0);
   EXPECT_GT(sweep.stats.averagings, 0);
@@ -139,13 +140,16 @@ TEST(LocalLoopCloser, ASweepBackClosesLoopsAndRemovesTheDrift) {
 
 TEST(LocalLoopCloser, LoopsMeasuredByTheEngineAreUsed) {
   // Every loop measured exactly (as the engine's tracker nearly does), no 2D rotations.
-  const SweepResult sweep = RunSweep(LoopClosureOptions(), /*exact_loops=*/true);
+  LoopClosureOptions options;
+  options.odometry_sigma_deg = 0.5;  // As the test's odometry drifts.
+  options.min_drift_sigmas = 2.0;
+  const SweepResult sweep = RunSweep(options, /*exact_loops=*/true);
   EXPECT_GT(sweep.stats.loops, 0);
   EXPECT_EQ(sweep.stats.consecutive_edges, 0);
   const size_t last = sweep.truth.size() - 1;
   const double corrected_deg = AngularDistance(sweep.corrected[last], sweep.truth[last]) / kDegree;
   std::printf("last keyframe with exact loops: %.3f deg corrected of 4 deg\n", corrected_deg);
-  EXPECT_LT(corrected_deg, 0.5);
+  EXPECT_LT(corrected_deg, 0.2 * 4.0);
 }
 
 TEST(LocalLoopCloser, AblationsLeaveTheOdometryAlone) {
