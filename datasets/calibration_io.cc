@@ -19,7 +19,7 @@ namespace {
 using Json = nlohmann::json;
 
 Status FieldError(const std::string& path, const std::string& field, const std::string& problem) {
-  return InvalidArgumentError(path + ": field '" + field + "': " + problem);
+  return DataLossError(path + ": field '" + field + "': " + problem);
 }
 
 std::string Lowercase(std::string s) {
@@ -45,7 +45,8 @@ StatusOr<std::string> ReadWholeFile(const std::string& path) {
 // Checks the distortion count, the numbers and the model name, naming the file.
 Status Finish(const std::string& path, const CameraCalibration& calibration) {
   std::string why;
-  if (!calibration.Check(&why)) return InvalidArgumentError(path + ": " + why);
+  // A file whose values make no camera is bad input (exit 1), not a usage error.
+  if (!calibration.Check(&why)) return DataLossError(path + ": " + why);
   return Status::Ok();
 }
 
@@ -408,8 +409,7 @@ StatusOr<CameraCalibration> ParseFileStorage(const std::string& path, const std:
     try {
       if (Present(root["intrinsics"])) return ParseKalibr(path, root);
       if (Present(root["camera_matrix"])) return ParseOpenCv(path, root);
-      return InvalidArgumentError(path +
-                                  ": no camera_matrix (OpenCV) or intrinsics (EuRoC/Kalibr) field");
+      return DataLossError(path + ": no camera_matrix (OpenCV) or intrinsics (EuRoC/Kalibr) field");
     } catch (const cv::Exception& e) {
       return DataLossError(path + ": malformed " + (is_xml ? "XML" : "YAML") + " node: " + e.err);
     }

@@ -53,9 +53,10 @@ struct FrameSourceInfo {
 // Damage met while reading, reported at the end (and counted in summaries).
 struct FrameSourceStats {
   int64_t frames_delivered = 0;
-  int64_t corrupt_packets = 0;  // Packets the demuxer or decoder rejected and skipped.
-  int64_t corrupt_frames = 0;   // Frames decoded with errors, or images that failed to load.
-  bool truncated = false;       // The file ended before its index or header said it would.
+  int64_t corrupt_packets = 0;      // Packets the demuxer or decoder rejected and skipped.
+  int64_t corrupt_frames = 0;       // Frames decoded with errors, or images that failed to load.
+  bool truncated = false;           // The file ended before its index or header said it would.
+  int64_t out_of_order_frames = 0;  // Frames skipped for a timestamp not after the previous one.
 };
 
 // One interface for every input: video files, image folders, TUM and EuRoC

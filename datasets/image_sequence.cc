@@ -97,6 +97,14 @@ class ImageListSource final : public FrameSource {
         break;
       }
       if (in_range_++ % options_.stride != 0) continue;
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(entry.path, ec)) {
+        // Missing: counted like an unreadable image (imread would also print
+        // its own warning).
+        ++stats_.corrupt_frames;
+        EGO_LOG(kDebug) << entry.path << ": no such image, skipped";
+        continue;
+      }
       cv::Mat image = cv::imread(entry.path, cv::IMREAD_UNCHANGED);
       if (image.empty()) {
         ++stats_.corrupt_frames;
@@ -106,6 +114,14 @@ class ImageListSource final : public FrameSource {
       if (image.depth() == CV_16U) image.convertTo(image, CV_8U, 1.0 / 256.0);
       if (image.depth() != CV_8U) {
         ++stats_.corrupt_frames;
+        continue;
+      }
+      if (image.cols != info_.native_width || image.rows != info_.native_height) {
+        // Every frame has the size of the first (the camera and the tasks
+        // depend on it): an image of another size is not of this sequence.
+        ++stats_.corrupt_frames;
+        EGO_LOG(kDebug) << entry.path << ": " << image.cols << "x" << image.rows << ", not "
+                        << info_.native_width << "x" << info_.native_height << ", skipped";
         continue;
       }
       const cv::Size size = WorkingSize(image.size());
@@ -167,7 +183,7 @@ class ImageListSource final : public FrameSource {
     if (reported_ || stats_.corrupt_frames == 0) return;
     reported_ = true;
     EGO_LOG(kWarning) << info_.path << ": skipped " << stats_.corrupt_frames
-                      << " missing or unreadable image(s)";
+                      << " missing, unreadable or differently sized image(s)";
   }
 
   std::vector<ImageEntry> entries_;

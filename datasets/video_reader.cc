@@ -360,6 +360,13 @@ class VideoFrameSource final : public FrameSource {
         av_frame_unref(decoded_.get());
         continue;
       }
+      if (!std::isnan(last_delivered_s_) && !(timestamp_s > last_delivered_s_)) {
+        // Time went back or stood still (streams cut and joined, broken
+        // muxers): frames come in strictly increasing time, or not at all.
+        ++stats_.out_of_order_frames;
+        av_frame_unref(decoded_.get());
+        continue;
+      }
       if (timestamp_s < options_.start_s) {
         av_frame_unref(decoded_.get());
         continue;
@@ -379,6 +386,7 @@ class VideoFrameSource final : public FrameSource {
       if (!converted.ok()) return Status(converted.code(), path_ + ": " + converted.message());
       frame->timestamp_s = timestamp_s;
       frame->index = index;
+      last_delivered_s_ = timestamp_s;
       ++stats_.frames_delivered;
       return true;
     }
@@ -553,11 +561,11 @@ class VideoFrameSource final : public FrameSource {
 
   Status Convert(Frame* frame) {
     const bool quarter_turn = rotation_deg_ == 90 || rotation_deg_ == 270;
-    int upright_width = 0;
-    int upright_height = 0;
-    UprightOutputSize(quarter_turn ? decoded_->height : decoded_->width,
-                      quarter_turn ? decoded_->width : decoded_->height, &upright_width,
-                      &upright_height);
+    // Every frame at the stream's size, even when the decoder's output size
+    // changes mid-stream (a new sequence header): callers size their cameras
+    // and buffers by info().
+    const int upright_width = info_.width;
+    const int upright_height = info_.height;
     // Scale in the stored orientation, then rotate the smaller image.
     const int stored_width = quarter_turn ? upright_height : upright_width;
     const int stored_height = quarter_turn ? upright_width : upright_height;
@@ -576,12 +584,19 @@ class VideoFrameSource final : public FrameSource {
 
   void ReportDamage() {
     if (damage_reported_) return;
-    if (stats_.corrupt_packets == 0 && stats_.corrupt_frames == 0 && !stats_.truncated) return;
+    if (stats_.corrupt_packets == 0 && stats_.corrupt_frames == 0 && !stats_.truncated &&
+        stats_.out_of_order_frames == 0) {
+      return;
+    }
     damage_reported_ = true;
     std::ostringstream message;
     message << path_ << ": skipped " << stats_.corrupt_packets << " corrupt packet"
             << (stats_.corrupt_packets == 1 ? "" : "s") << " and " << stats_.corrupt_frames
             << " corrupt frame" << (stats_.corrupt_frames == 1 ? "" : "s");
+    if (stats_.out_of_order_frames > 0) {
+      message << "; skipped " << stats_.out_of_order_frames
+              << " frames whose timestamp goes back in time";
+    }
     if (stats_.truncated) {
       message << "; the file is truncated";
       if (header_frame_count_ > 0) {
@@ -621,6 +636,7 @@ class VideoFrameSource final : public FrameSource {
   bool decoded_is_source_frame_ = true;  // The frame in decoded_ matched a packet.
   int64_t frames_in_range_ = 0;
   double last_timestamp_s_ = std::numeric_limits<double>::quiet_NaN();
+  double last_delivered_s_ = std::numeric_limits<double>::quiet_NaN();  // Of the last frame out.
   bool seeked_ = false;
   bool draining_ = false;
   bool finished_ = false;

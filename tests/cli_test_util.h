@@ -24,7 +24,10 @@ struct CommandResult {
 };
 
 // Runs `egotask <arguments>` (a shell fragment), capturing stdout and stderr.
-inline CommandResult RunEgotask(const std::string& arguments) {
+// With `timeout_s` > 0 the run is killed after that long (coreutils timeout:
+// exit code 124, or 137 when it had to be killed with SIGKILL); a crash shows
+// as 128 + the signal (the shell's convention).
+inline CommandResult RunEgotask(const std::string& arguments, int timeout_s = 0) {
   static std::atomic<int> counter{0};
   const char* binary = std::getenv("EGOTASK_BIN");
   EXPECT_NE(binary, nullptr) << "EGOTASK_BIN is not set";
@@ -33,8 +36,10 @@ inline CommandResult RunEgotask(const std::string& arguments) {
   const std::filesystem::path err_path =
       std::filesystem::temp_directory_path() /
       ("egotask_test_stderr_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
+  const std::string limit =
+      timeout_s > 0 ? "timeout -k 5 " + std::to_string(timeout_s) + " " : std::string();
   const std::string command =
-      "'" + std::string(binary) + "' " + arguments + " 2>'" + err_path.string() + "'";
+      limit + "'" + std::string(binary) + "' " + arguments + " 2>'" + err_path.string() + "'";
   std::FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
   char buffer[4096];

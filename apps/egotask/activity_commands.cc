@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -153,6 +154,8 @@ int RunActivity(ActivityTask task, int argc, char** argv) {
   StopSignalScope stop_signals;
   StatusOr<FeatureMatrix> features = InvalidArgumentError("no features");
   std::vector<TimelineCurve> curves;
+  std::optional<Trajectory> save_trajectory;  // For --save-trajectory.
+  TrajectorySummary save_summary;
   if (model->feature_kind == FeatureKind::kEgomotion) {
     StatusOr<Trajectory> trajectory = InvalidArgumentError("no trajectory");
     if (!trajectory_path.empty()) {
@@ -165,12 +168,11 @@ int RunActivity(ActivityTask task, int argc, char** argv) {
         return Fail(command, CancelledError("interrupted; no result written"));
       }
       if (!save_path.empty()) {
+        // Written with the result, once it is known: a failing command
+        // leaves no file.
         run->summary.trajectory = save_path;
-        Status written = WriteTumTrajectory(save_path, run->trajectory);
-        if (written.ok()) {
-          written = WriteTrajectorySummaryJson(TrajectorySummaryPathFor(save_path), run->summary);
-        }
-        if (!written.ok()) return Fail(command, written);
+        save_trajectory = run->trajectory;
+        save_summary = run->summary;
       }
       trajectory = std::move(run->trajectory);
     }
@@ -239,6 +241,13 @@ int RunActivity(ActivityTask task, int argc, char** argv) {
     const Status written =
         WritePng(plot_path, PlotActivityTimeline(features->timestamps_s, curves, prediction.labels,
                                                  ActivityClassNames(task), title, truth));
+    if (!written.ok()) return Fail(command, written);
+  }
+  if (save_trajectory.has_value()) {
+    Status written = WriteTumTrajectory(save_path, *save_trajectory);
+    if (written.ok()) {
+      written = WriteTrajectorySummaryJson(TrajectorySummaryPathFor(save_path), save_summary);
+    }
     if (!written.ok()) return Fail(command, written);
   }
   if (output.empty()) {

@@ -189,10 +189,10 @@ int RunGaze(int argc, char** argv) {
     }
   }
   if (!thumbnails.empty()) {
+    // Created once the fixations are known: a bad input leaves no folder.
     std::error_code ec;
-    std::filesystem::create_directories(thumbnails, ec);
-    if (ec || !std::filesystem::is_directory(thumbnails)) {
-      return Fail(kCommand, NotFoundError(thumbnails + ": cannot create the folder"));
+    if (std::filesystem::exists(thumbnails, ec) && !std::filesystem::is_directory(thumbnails, ec)) {
+      return Fail(kCommand, InvalidArgumentError(thumbnails + ": exists and is not a folder"));
     }
   }
 
@@ -271,6 +271,13 @@ int RunGaze(int argc, char** argv) {
     CollectFixations(*gaze, frames, thumbnail_path, &result, &requests);
   }
 
+  if (!thumbnails.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(thumbnails, ec);
+    if (ec || !std::filesystem::is_directory(thumbnails, ec)) {
+      return Fail(kCommand, NotFoundError(thumbnails + ": cannot create the folder"));
+    }
+  }
   if (output.empty()) {
     // Through a temporary file so that stdout gets exactly what -o would.
     const std::string temporary = TemporarySiblingPath(

@@ -150,6 +150,12 @@ int Report(ReportArgs args) {
   timer.Stop();
   EGO_LOG(kInfo) << "report: " << run->engine.BriefReport();
   const Trajectory& trajectory = run->trajectory;
+  if (trajectory.poses.size() < 2) {
+    // The tasks need motion: refuse before DIR exists rather than leave a
+    // folder with only the trajectory.
+    return Fail(command, DataLossError(args.input + ": " + std::to_string(trajectory.poses.size()) +
+                                       " frame; a report needs at least 2"));
+  }
 
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir, ec)) {

@@ -132,6 +132,7 @@ Status WriteThumbnails(const std::string& video, std::vector<ThumbnailRequest> r
   size_t next = 0;
   Frame frame;
   while (next < requests.size()) {
+    if (StopRequested()) return CancelledError("stopped");
     StatusOr<bool> more = (*source)->Next(&frame);
     if (!more.ok()) return more.status();
     if (!*more) break;
@@ -220,6 +221,10 @@ StatusOr<FastForwardInput> MatchPosesToFrames(const Trajectory& trajectory,
     input.world_from_cam.push_back(pose.world_from_cam);
     input.pose_valid.push_back(pose.status != PoseStatus::kLost);
     if (histograms) input.histograms.push_back(frames[f].histogram);
+  }
+  if (input.frame_indices.size() < 2 && frames.size() < 2) {
+    return DataLossError("a fast-forward needs a video of at least 2 frames; this one has " +
+                         std::to_string(frames.size()));
   }
   if (input.frame_indices.size() < 2) {
     return DataLossError("the trajectory matches " + std::to_string(input.frame_indices.size()) +

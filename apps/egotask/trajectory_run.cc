@@ -66,6 +66,10 @@ StatusOr<CameraModel> ChooseCamera(const TrajectoryRunOptions& options, const st
     return path.empty() ? with_hint(calibration.status()) : calibration.status();
   }
   StatusOr<CameraCalibration> scaled = ScaleCalibrationToVideo(*calibration, width, height);
+  if (!scaled.ok() && !path.empty()) {
+    // A calibration file for another video mode is a bad input file.
+    return DataLossError(path + ": " + scaled.status().message());
+  }
   if (!scaled.ok()) return with_hint(scaled.status());
   return MakeCameraModel(*scaled);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace ego {
@@ -30,6 +31,7 @@ StatusOr<std::vector<LabelledInterval>> ReadLabelledIntervalsCsv(const std::stri
   std::ifstream in(path);
   if (!in) return NotFoundError(path + ": cannot open the labels file");
   std::vector<LabelledInterval> intervals;
+  std::vector<int> line_numbers;  // Of each interval.
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {
@@ -57,8 +59,32 @@ StatusOr<std::vector<LabelledInterval>> ReadLabelledIntervalsCsv(const std::stri
                            classes[0] + ", " + classes[1] + ", or transit/stationary/stairs)");
     }
     intervals.push_back(interval);
+    line_numbers.push_back(number);
   }
   if (intervals.empty()) return DataLossError(path + ": no labelled intervals");
+  // Intervals of different classes that overlap give their common frames two
+  // labels: refuse them rather than let the file order decide.
+  std::vector<size_t> order(intervals.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return intervals[a].start_s < intervals[b].start_s; });
+  // The latest end so far of each class, and the line of its interval.
+  double latest_end[2] = {-std::numeric_limits<double>::infinity(),
+                          -std::numeric_limits<double>::infinity()};
+  int latest_line[2] = {0, 0};
+  for (size_t i : order) {
+    const LabelledInterval& interval = intervals[i];
+    const int c = ActivityClassOfName(task, interval.label);
+    if (latest_end[1 - c] > interval.start_s) {
+      return DataLossError(path + ":" + std::to_string(line_numbers[i]) + ": interval " +
+                           interval.label + " overlaps an interval of the other class (line " +
+                           std::to_string(latest_line[1 - c]) + ")");
+    }
+    if (interval.end_s > latest_end[c]) {
+      latest_end[c] = interval.end_s;
+      latest_line[c] = line_numbers[i];
+    }
+  }
   return intervals;
 }
 

@@ -27,6 +27,8 @@ struct LabelledInterval {
 };
 
 // Errors name the file and line: "a.csv:3: end_s 2.0 is before start_s 4.0".
+// Overlapping intervals of different classes are an error; of the same class
+// they are allowed (touching ones, end_s == next start_s, do not overlap).
 StatusOr<std::vector<LabelledInterval>> ReadLabelledIntervalsCsv(const std::string& path,
                                                                  ActivityTask task);
 
