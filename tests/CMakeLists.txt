@@ -5,3 +5,13 @@ egotask_add_test(egomotion_cli_test SRCS egomotion_cli_test.cc DEPS ego_datasets
 egotask_add_test(synth_test SRCS synth_test.cc DEPS ego_datasets ego_synth nlohmann_json::nlohmann_json TIMEOUT 600)
 egotask_add_test(gaze_cli_test SRCS gaze_cli_test.cc DEPS ego_datasets)
 egotask_add_test(report_cli_test SRCS report_cli_test.cc DEPS nlohmann_json::nlohmann_json TIMEOUT 300)
+egotask_add_test(bad_input_cli_test SRCS bad_input_cli_test.cc
+                 DEPS ego_datasets nlohmann_json::nlohmann_json TIMEOUT 900)
+if(TARGET tests_bad_input_cli_test)
+  target_compile_definitions(tests_bad_input_cli_test PRIVATE
+                             EGOTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+egotask_add_test(interrupt_cli_test SRCS interrupt_cli_test.cc
+                 DEPS ego_datasets nlohmann_json::nlohmann_json TIMEOUT 600)
+egotask_add_test(determinism_cli_test SRCS determinism_cli_test.cc
+                 DEPS nlohmann_json::nlohmann_json TIMEOUT 600)

@@ -98,6 +98,8 @@ struct ReportArgs {
 
 int Report(ReportArgs args) {
   const std::string command = "report";
+  // From the start: a Ctrl-C while the models load is a clean stop too.
+  StopSignalScope stop_signals;
   const fs::path dir = fs::path(args.output);
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
@@ -125,8 +127,8 @@ int Report(ReportArgs args) {
                                               (why.empty() ? "" : ": " + why)));
   }
 
-  StopSignalScope stop_signals;
   const auto stopped = [&]() { return Fail(command, CancelledError("interrupted")); };
+  if (StopRequested()) return stopped();
   // The video's size, rate and camera: a bad input fails here, before DIR exists.
   StatusOr<std::unique_ptr<FrameSource>> probe = OpenFrameSource(args.input, FrameSourceOptions());
   if (!probe.ok()) return Fail(command, probe.status());
