@@ -4,6 +4,7 @@
 #
 #   sudo scripts/setup.sh            # install + build (Release, build/)
 #   scripts/setup.sh --no-build      # install only
+#   scripts/setup.sh --no-dev        # without the test tools (clang, libFuzzer)
 set -euo pipefail
 
 cd "$(dirname "$0")/.."
@@ -15,16 +16,22 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   ffmpeg          # ffprobe/ffmpeg: reference numbers in tests and benchmarks only
 )
+# Test and development tools: clang with its sanitizer and libFuzzer runtimes
+# (scripts/fuzz.sh), time (peak RSS in scripts/bench/long_run.sh).
+DEV_PACKAGES=(clang libclang-rt-14-dev time)
 
 build=1
+dev=1
 for arg in "$@"; do
   case "$arg" in
     --no-build) build=0 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    --no-dev) dev=0 ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option $arg" >&2; exit 2 ;;
   esac
 done
 
+if ((dev)); then PACKAGES+=("${DEV_PACKAGES[@]}"); fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
