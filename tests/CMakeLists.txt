@@ -11,3 +11,13 @@ egotask_add_test(report_browser_test SRCS report_browser_test.cc DEPS ego_datase
 # Pairwise rotations on the real GoPro clip of ../shared/data (scripts/bench/pairwise_rotation.sh).
 egotask_add_executable(pairwise_rotation_real_bench SRCS pairwise_rotation_real_bench.cc
   DEPS ego_loop ego_datasets CLI11::CLI11)
+egotask_add_test(bad_input_cli_test SRCS bad_input_cli_test.cc
+                 DEPS ego_datasets nlohmann_json::nlohmann_json TIMEOUT 900)
+if(TARGET tests_bad_input_cli_test)
+  target_compile_definitions(tests_bad_input_cli_test PRIVATE
+                             EGOTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+egotask_add_test(interrupt_cli_test SRCS interrupt_cli_test.cc
+                 DEPS ego_datasets nlohmann_json::nlohmann_json TIMEOUT 600)
+egotask_add_test(determinism_cli_test SRCS determinism_cli_test.cc
+                 DEPS nlohmann_json::nlohmann_json TIMEOUT 600)
