@@ -98,9 +98,10 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
       ->check(CLI::Range(1, 2))
       ->capture_default_str();
   // Ablations of the paper's contribution (section 4).
-  app.add_flag_function(
-      "--no-loop-closure", [options](int64_t) { options->engine.loop.detect_loops = false; },
-      "Do not close short local loops");
+  app.add_flag("--loop-closure,!--no-loop-closure", options->engine.loop.detect_loops,
+               "Close short local loops and correct rotations by rotation averaging (off by "
+               "default: on our benchmarks it has not yet lowered the rotation error, "
+               "docs/egomotion.md)");
   app.add_flag_function(
       "--no-rotation-averaging",
       [options](int64_t) { options->engine.loop.average_rotations = false; },

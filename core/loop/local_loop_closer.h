@@ -28,7 +28,9 @@ namespace ego {
 // oldest keyframe of the window holds the gauge, so the correction never
 // moves what lies before the window.
 struct LoopClosureOptions {
-  bool detect_loops = true;       // Off: --no-loop-closure.
+  // Off by default: on our benchmarks (docs/benchmarks.md, "Loop closure")
+  // the corrections have not lowered the rotation error yet.
+  bool detect_loops = false;      // On: --loop-closure.
   bool average_rotations = true;  // Off: --no-rotation-averaging.
   // Depth-free 2D rotations (EstimatePairwiseRotation) for loops that the
   // engine's measurement does not give, and between consecutive keyframes.

@@ -56,6 +56,13 @@ cv::Mat View(const cv::Mat& panorama, const SO3d& world_from_cam) {
   return view;
 }
 
+// The loop closer with loop detection on (off by default).
+LoopClosureOptions LoopsOn() {
+  LoopClosureOptions options;
+  options.detect_loops = true;
+  return options;
+}
+
 SO3d Yaw(double degrees) { return SO3d::Exp(Eigen::Vector3d(0.0, degrees * kDegree, 0.0)); }
 
 struct SweepResult {
@@ -121,7 +128,7 @@ TEST(LocalLoopCloser, OptionsCheck) {
 
 TEST(LocalLoopCloser, ASweepBackClosesLoopsAndRemovesTheDrift) {
   // The test's odometry drifts by 0.5 deg a keyframe: so says its sigma.
-  LoopClosureOptions options;
+  LoopClosureOptions options = LoopsOn();
   options.odometry_sigma_deg = 0.5;
   options.min_drift_sigmas = 2.0;
   const SweepResult sweep = RunSweep(options);
@@ -140,7 +147,7 @@ TEST(LocalLoopCloser, ASweepBackClosesLoopsAndRemovesTheDrift) {
 
 TEST(LocalLoopCloser, LoopsMeasuredByTheEngineAreUsed) {
   // Every loop measured exactly (as the engine's tracker nearly does), no 2D rotations.
-  LoopClosureOptions options;
+  LoopClosureOptions options = LoopsOn();
   options.odometry_sigma_deg = 0.5;  // As the test's odometry drifts.
   options.min_drift_sigmas = 2.0;
   const SweepResult sweep = RunSweep(options, /*exact_loops=*/true);
@@ -158,7 +165,7 @@ TEST(LocalLoopCloser, AblationsLeaveTheOdometryAlone) {
   const SweepResult without_loops = RunSweep(no_loops);
   EXPECT_EQ(without_loops.stats.loops, 0);
   EXPECT_EQ(without_loops.stats.averagings, 0);
-  LoopClosureOptions no_averaging;
+  LoopClosureOptions no_averaging = LoopsOn();
   no_averaging.average_rotations = false;
   const SweepResult without_averaging = RunSweep(no_averaging);
   EXPECT_EQ(without_averaging.stats.loops, 0);
@@ -170,13 +177,13 @@ TEST(LocalLoopCloser, AblationsLeaveTheOdometryAlone) {
 }
 
 TEST(LocalLoopCloser, KeyframesLeaveTheWindow) {
-  LoopClosureOptions options;
+  LoopClosureOptions options = LoopsOn();
   options.window_s = 2.0;
   options.min_loop_gap_s = 1.0;
   const SweepResult sweep = RunSweep(options);
   // Keyframes 0.5 s apart: at most five in a 2 s window.
   EXPECT_EQ(sweep.max_keyframes, 5);
-  EXPECT_EQ(RunSweep(LoopClosureOptions()).max_keyframes, 9);
+  EXPECT_EQ(RunSweep(LoopsOn()).max_keyframes, 9);
 }
 
 }  // namespace

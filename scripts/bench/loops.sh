@@ -27,7 +27,7 @@ run_pair() {
   local name=$1 input=$2 gt=$3 frames=$4; shift 4
   local slug=${name// /_}
   for variant in full ablated; do
-    local flags=()
+    local flags=(--loop-closure)
     [ "$variant" = ablated ] && flags=(--no-loop-closure --no-rotation-averaging)
     local out=$WORK/$slug.$variant.txt
     /usr/bin/time -f "%e" -o "$out.time" "$BIN" egomotion "$input" -o "$out" --no-progress "$@" \
