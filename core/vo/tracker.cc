@@ -102,6 +102,21 @@ struct LevelContext {
   Eigen::Vector3f weighting_translation;
 };
 
+// The per-level constants of Evaluate.
+LevelContext MakeLevelContext(const DirectTracker::LevelPoints& points, const ImageLevel& frame,
+                              const float* interleaved, const TrackerOptions& options,
+                              int num_params, const SE3d& frame_from_keyframe) {
+  return {
+      &points,
+      &frame,
+      interleaved,
+      static_cast<float>(2.0 * options.photometric_noise_sigma * options.photometric_noise_sigma),
+      static_cast<float>(options.huber_threshold),
+      num_params,
+      static_cast<float>(options.depth_variance_weight),
+      frame_from_keyframe.translation().cast<float>()};
+}
+
 // The tracker's inner loop: residuals, weights and weighted Jacobian rows of
 // all points of a level at one pose (the float version of
 // ComputePhotometricResidual).
@@ -502,15 +517,8 @@ TrackingResult DirectTracker::Track(const Keyframe& keyframe, const ImagePyramid
     if (static_cast<int>(points.size()) < options_.min_points_per_level) continue;
     const auto level_start = std::chrono::steady_clock::now();
     Interleave(frame.level(l), &frame_samples_);
-    const LevelContext context{&points,
-                               &frame.level(l),
-                               frame_samples_.data(),
-                               static_cast<float>(2.0 * options_.photometric_noise_sigma *
-                                                  options_.photometric_noise_sigma),
-                               static_cast<float>(options_.huber_threshold),
-                               num_params,
-                               static_cast<float>(options_.depth_variance_weight),
-                               frame_from_keyframe.translation().cast<float>()};
+    const LevelContext context = MakeLevelContext(points, frame.level(l), frame_samples_.data(),
+                                                  options_, num_params, frame_from_keyframe);
     TrackingLevelInfo info;
     info.level = l;
     info.num_points = static_cast<int>(points.size());
@@ -637,15 +645,8 @@ TrackingResult DirectTracker::RefineTranslation(const Keyframe& keyframe, const 
   const LevelPoints& points = points_[static_cast<size_t>(level)];
   const int num_params = options_.estimate_affine_brightness ? 8 : 6;
   Interleave(frame.level(level), &frame_samples_);
-  const LevelContext context{
-      &points,
-      &frame.level(level),
-      frame_samples_.data(),
-      static_cast<float>(2.0 * options_.photometric_noise_sigma * options_.photometric_noise_sigma),
-      static_cast<float>(options_.huber_threshold),
-      num_params,
-      static_cast<float>(options_.depth_variance_weight),
-      frame_from_keyframe.translation().cast<float>()};
+  const LevelContext context = MakeLevelContext(points, frame.level(level), frame_samples_.data(),
+                                                options_, num_params, frame_from_keyframe);
   Evaluation evaluation;
   Evaluate(context, frame_from_keyframe, brightness, &evaluation);
   if (evaluation.num_inside < options_.min_points_per_level) {
