@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -292,7 +293,7 @@ int RunTrain(int argc, char** argv) {
   ActivityFeatureOptions feature_options;
   ActivityTrainOptions train_options;
   TrajectoryRunOptions run_options;
-  bool no_rotation = false;
+  bool no_rotation = false, no_motion_gate = false;
   app.add_option("TASK", task_name, "segment or stairs")
       ->required()
       ->check(CLI::IsMember({"segment", "stairs"}));
@@ -320,6 +321,24 @@ int RunTrain(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--no-rotation", no_rotation,
                "Leave out the rotation-rate statistics (egomotion features)");
+  bool edge_windows = false, no_edge_windows = false, no_level_gravity = false;
+  app.add_flag("--edge-windows", edge_windows,
+               "Add the features of the windows that end and start at each frame (egomotion; "
+               "the default for stairs)");
+  app.add_flag("--no-edge-windows", no_edge_windows, "Leave them out (stairs)");
+  app.add_flag("--no-level-gravity", no_level_gravity,
+               "Gravity from the mean camera axis alone, not levelled with the motion (egomotion)");
+  app.add_option("--refine-boundaries", train_options.refinement.search_frames,
+                 "Stairs: move each change of label up to this many frames, to where the height "
+                 "curve bends; 0: off (egomotion features)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  app.add_option("--refine-fit", train_options.refinement.fit_frames,
+                 "Frames either side of a change fitted by the boundary refinement")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  app.add_flag("--no-motion-gate", no_motion_gate,
+               "Stairs: no stationary/moving classifier (by default stairs needs motion)");
   app.add_option("--sample-stride", train_options.sample_stride, "Train on every n-th frame")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
@@ -345,6 +364,15 @@ int RunTrain(int argc, char** argv) {
   FeatureKind kind;
   ParseActivityTask(task_name, &task);
   ParseFeatureKind(kind_name, &kind);
+  train_options.motion_gate = task == ActivityTask::kStairs && !no_motion_gate;
+  feature_options.edge_windows =
+      edge_windows || (task == ActivityTask::kStairs && !no_edge_windows);
+  feature_options.level_gravity = !no_level_gravity;
+  if (kind == FeatureKind::kFlow) {
+    // The baseline as published: no gate, no refinement on a height curve it does not have.
+    train_options.motion_gate = false;
+    train_options.refinement.search_frames = 0;
+  }
   if (Status ok = CheckOutputPath("-o", output); !ok.ok()) return Fail(kCommand, ok);
   if (data.size() % 2 != 0) {
     return Fail(kCommand, InvalidArgumentError("--data takes pairs: INPUT LABELS"));
@@ -393,9 +421,26 @@ int RunTrain(int argc, char** argv) {
     sources.push_back({{"input", fs::path(input).filename().string()},
                        {"labels", fs::path(labels_path).filename().string()},
                        {"frames", labelled}});
+    if (train_options.motion_gate) {
+      // Moving = the transit class of segment (stairs count as transit).
+      StatusOr<std::vector<int>> moving =
+          ReadClassesAtTimestamps(labels_path, ActivityTask::kSegment, features->timestamps_s);
+      if (moving.ok()) {
+        video.moving = std::move(moving).value();
+      } else {
+        EGO_LOG(kWarning) << labels_path << ": no stationary/moving labels for the motion gate ("
+                          << moving.status().message() << ")";
+      }
+    }
     video.features = std::move(features).value();
     video.classes = std::move(classes).value();
     videos.push_back(std::move(video));
+  }
+  if (train_options.motion_gate &&
+      std::none_of(videos.begin(), videos.end(),
+                   [](const LabelledFeatures& v) { return !v.moving.empty(); })) {
+    EGO_LOG(kWarning) << "train: no motion gate (no input has stationary/moving labels)";
+    train_options.motion_gate = false;
   }
 
   SvmTrainSummary summary;

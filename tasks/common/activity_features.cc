@@ -42,7 +42,36 @@ struct LocalFrames {
   std::vector<Eigen::Vector3d> forward_in_world;
 };
 
-LocalFrames ComputeLocalFrames(const Trajectory& trajectory, int heading_half_window) {
+// Levels a gravity estimate `down` with the motion: people walk on level
+// ground most of the time, so the net translations of windows of `window`
+// frames should have no component along gravity. With C the sum of their
+// outer products, down' is proportional to (C + lambda I)^-1 down, lambda a
+// twentieth of trace(C): the directions the camera travels most (forward)
+// are taken out of the estimate; those it barely travels (up, and sideways)
+// keep their share. Flights of stairs, short and both up and down, bend it
+// little. Without motion, `down` is returned.
+Eigen::Vector3d LevelWithMotion(const Trajectory& trajectory, const Eigen::Vector3d& down,
+                                int window) {
+  const int n = static_cast<int>(trajectory.poses.size());
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+  for (int first = 0; first + window < n; first += window) {
+    const int last = first + window;
+    bool lost = false;
+    for (int j = first; j <= last; ++j) lost |= trajectory.poses[j].status == PoseStatus::kLost;
+    if (lost) continue;
+    const Eigen::Vector3d t = trajectory.poses[last].world_from_cam.translation() -
+                              trajectory.poses[first].world_from_cam.translation();
+    c += t * t.transpose();
+  }
+  const double lambda = 0.05 * c.trace();
+  if (!(lambda > kEpsilon) || !std::isfinite(lambda)) return down;
+  const Eigen::Vector3d leveled = (c + lambda * Eigen::Matrix3d::Identity()).ldlt().solve(down);
+  if (!leveled.allFinite() || leveled.norm() < kEpsilon || leveled.dot(down) <= 0.0) return down;
+  return leveled.normalized();
+}
+
+LocalFrames ComputeLocalFrames(const Trajectory& trajectory, int heading_half_window,
+                               bool level_gravity, int window) {
   const int n = static_cast<int>(trajectory.poses.size());
   LocalFrames frames;
   Eigen::Vector3d down_sum = Eigen::Vector3d::Zero();
@@ -51,6 +80,9 @@ LocalFrames ComputeLocalFrames(const Trajectory& trajectory, int heading_half_wi
   }
   frames.down_in_world =
       down_sum.norm() > kEpsilon ? down_sum.normalized() : Eigen::Vector3d(0.0, 1.0, 0.0);
+  if (level_gravity) {
+    frames.down_in_world = LevelWithMotion(trajectory, frames.down_in_world, window);
+  }
   const Eigen::Vector3d& down = frames.down_in_world;
 
   // Horizontal forward axes and their running sum for the window means.
@@ -169,6 +201,16 @@ void AppendTranslationFeatures(const WindowSums& sums, int length, double scale,
   row->push_back(std::atan2(std::abs(sums.net.y()), horizontal_net + kEpsilon));
 }
 
+// The edge-window subset: vertical net, horizontal travel, climb angle.
+void AppendEdgeFeatures(const WindowSums& sums, int length, double scale,
+                        std::vector<double>* row) {
+  const double to_full = sums.steps > 0 ? static_cast<double>(length) / sums.steps : 0.0;
+  const double horizontal_net = std::hypot(sums.net.x(), sums.net.z());
+  row->push_back(std::abs(sums.net.y()) * to_full / scale);
+  row->push_back(sums.horizontal_path * to_full / scale);
+  row->push_back(std::atan2(std::abs(sums.net.y()), horizontal_net + kEpsilon));
+}
+
 void AppendTranslationNames(const std::string& suffix, std::vector<std::string>* names) {
   for (const char* name : {"forward", "lateral", "vertical", "horizontal_path", "vertical_path",
                            "straightness", "climb_angle"}) {
@@ -255,7 +297,8 @@ StatusOr<LocalTranslationCurves> ComputeLocalTranslationCurves(
     const Trajectory& trajectory, const ActivityFeatureOptions& options) {
   StatusOr<FeatureMatrix> features = ComputeEgomotionFeatures(trajectory, options);
   if (!features.ok()) return features.status();
-  const LocalFrames frames = ComputeLocalFrames(trajectory, options.heading_half_window);
+  const LocalFrames frames = ComputeLocalFrames(trajectory, options.heading_half_window,
+                                                options.level_gravity, options.window_frames);
   const LocalSteps steps = ComputeLocalSteps(trajectory, frames);
   LocalTranslationCurves curves;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
@@ -277,7 +320,8 @@ StatusOr<FeatureMatrix> ComputeEgomotionFeatures(const Trajectory& trajectory,
   if (n < 2)
     return InvalidArgumentError("activity features: the trajectory has fewer than 2 poses");
 
-  const LocalFrames frames = ComputeLocalFrames(trajectory, options.heading_half_window);
+  const LocalFrames frames = ComputeLocalFrames(trajectory, options.heading_half_window,
+                                                options.level_gravity, options.window_frames);
   const LocalSteps steps = ComputeLocalSteps(trajectory, frames);
 
   FeatureMatrix features;
@@ -295,12 +339,20 @@ StatusOr<FeatureMatrix> ComputeEgomotionFeatures(const Trajectory& trajectory,
 
   AppendTranslationNames("", &features.names);
   if (options.context_frames > 0) AppendTranslationNames("_context", &features.names);
+  if (options.edge_windows) {
+    for (const char* suffix : {"_trail", "_lead"}) {  // Order of AppendEdgeFeatures.
+      for (const char* name : {"vertical", "horizontal_path", "climb_angle"}) {
+        features.names.push_back(std::string(name) + suffix);
+      }
+    }
+  }
   if (options.rotation_features) {
     for (const char* name : {"angular_speed", "abs_yaw_rate", "abs_pitch_rate"}) {
       features.names.push_back(name);
     }
   }
   features.rows.reserve(n);
+  double up = 0.0, distance = 0.0;  // Cumulative [scale units].
   for (int i = 0; i < n; ++i) {
     std::vector<double> row;
     row.reserve(features.names.size());
@@ -312,6 +364,14 @@ StatusOr<FeatureMatrix> ComputeEgomotionFeatures(const Trajectory& trajectory,
       AppendTranslationFeatures(SumWindow(steps, c_first, c_last), options.context_frames,
                                 features.scale, &row);
     }
+    if (options.edge_windows) {
+      // Trailing: the steps into frames i-L+1..i; leading: into i+1..i+L.
+      const int length = options.window_frames;
+      AppendEdgeFeatures(SumWindow(steps, std::max(1, i - length + 1), i), length, features.scale,
+                         &row);
+      AppendEdgeFeatures(SumWindow(steps, i + 1, std::min(n - 1, i + length)), length,
+                         features.scale, &row);
+    }
     if (options.rotation_features) {
       row.push_back(sums.angular_speed);
       row.push_back(sums.abs_yaw_rate);
@@ -319,6 +379,10 @@ StatusOr<FeatureMatrix> ComputeEgomotionFeatures(const Trajectory& trajectory,
     }
     features.rows.push_back(std::move(row));
     features.timestamps_s.push_back(trajectory.poses[i].timestamp_s);
+    up -= steps.translation[i].y() / features.scale;  // y is down.
+    features.height.push_back(up);
+    distance += std::hypot(steps.translation[i].x(), steps.translation[i].z()) / features.scale;
+    features.distance.push_back(distance);
   }
   return features;
 }

@@ -55,7 +55,9 @@ int ActivityClassOfName(ActivityTask task, const std::string& name);
 enum class FeatureKind { kEgomotion, kFlow };
 const char* FeatureKindName(FeatureKind kind);  // "egomotion", "flow"
 bool ParseFeatureKind(const std::string& name, FeatureKind* kind);
-inline constexpr int kEgomotionFeatureVersion = 1;
+// 2: the leading and trailing windows (edge_windows), the gravity levelled
+// with the motion (level_gravity) and the height curve of FeatureMatrix.
+inline constexpr int kEgomotionFeatureVersion = 2;
 inline constexpr int kFlowFeatureVersion = 1;
 
 struct ActivityFeatureOptions {
@@ -65,6 +67,14 @@ struct ActivityFeatureOptions {
   double scale_percentile = 80.0;  // Of the horizontal window path, for the scale [%].
   double min_scale = 0.005;        // Floor of the scale [trajectory units a window].
   bool rotation_features = true;   // Add the rotation-rate statistics of the window.
+  // Add the vertical net, horizontal travel and climb angle of the window
+  // that ends at the frame and of the one that starts there: where a flight
+  // of stairs begins, one climbs and the other does not.
+  bool edge_windows = false;
+  // Level the gravity estimate with the motion (walking is horizontal): the
+  // mean camera axis alone is tilted by the mean head pitch, which leaks
+  // walking into the vertical (a climb angle of ~0.1 rad on flat ground).
+  bool level_gravity = true;
   bool Check(std::string* why) const;
 };
 
@@ -74,6 +84,12 @@ struct FeatureMatrix {
   std::vector<std::vector<double>> rows;
   std::vector<double> timestamps_s;  // One a row.
   double scale = 0.0;                // The per-video scale the translations were divided by.
+  // Egomotion features only (empty for flow): the cumulative upward
+  // displacement a row, in units of the scale, for the boundary refinement
+  // of stairs (where this curve, over the distance walked, bends is where a
+  // flight begins or ends).
+  std::vector<double> height;
+  std::vector<double> distance;  // Cumulative horizontal path, the same units.
   int num_frames() const { return static_cast<int>(rows.size()); }
 };
 

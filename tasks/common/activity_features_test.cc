@@ -139,5 +139,62 @@ TEST(TemporalSmoothing, ViterbiRemovesShortFlipsButKeepsLongSegments) {
   EXPECT_FALSE(bad.Check(&why));
 }
 
+TEST(ActivityFeatures, EdgeWindowsSeeWhereAFlightBegins) {
+  // 4 s of walking, then stairs: at the first stairs frame the trailing
+  // window has not climbed yet and the leading one has.
+  const testing::ActivityTrajectory t =
+      testing::MakeActivityTrajectory({{Activity::kTransit, 4.0}, {Activity::kStairs, 4.0}}, 5);
+  ActivityFeatureOptions options;
+  options.edge_windows = true;
+  StatusOr<FeatureMatrix> f = ComputeEgomotionFeatures(t.trajectory, options);
+  ASSERT_TRUE(f.ok());
+  EXPECT_EQ(f->names.size(), 7u + 7u + 6u + 3u);  // Window, context, edges, rotation.
+  const int trail = Column(*f, "climb_angle_trail");
+  const int lead = Column(*f, "climb_angle_lead");
+  const int edge = 120;  // The first stairs frame.
+  ASSERT_EQ(t.activities[edge], Activity::kStairs);
+  ASSERT_EQ(t.activities[edge - 1], Activity::kTransit);
+  EXPECT_LT(f->rows[edge][trail], 0.25);
+  EXPECT_GT(f->rows[edge][lead], 0.35);
+  // The height curve: flat (up to the gravity tilt) while walking, climbing after.
+  ASSERT_EQ(f->height.size(), t.trajectory.poses.size());
+  const double walked = f->height[edge] - f->height[edge - 60];
+  const double climbed = f->height[edge + 60] - f->height[edge];
+  EXPECT_GT(climbed, 1.5 * std::abs(walked));
+}
+
+TEST(TemporalSmoothing, BoundariesMoveToWhereTheCurveBends) {
+  // A height curve flat (a small slope) until frame 100, climbing to 180,
+  // flat after; labels that change 8 frames late and 7 frames early.
+  std::mt19937 rng(2);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  std::vector<double> curve(300);
+  std::vector<int> labels(300, 0);
+  double y = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    y += (i >= 100 && i < 180) ? 0.1 : 0.01;
+    curve[i] = y + noise(rng) + 0.03 * std::sin(i * 0.8);  // Noise and a head bob.
+    labels[i] = (i >= 108 && i < 173) ? 1 : 0;
+  }
+  BoundaryRefinementOptions options;
+  EXPECT_EQ(RefineBoundariesAtBends(labels, curve, options), labels);  // Off by default.
+  options.search_frames = 15;
+  const std::vector<int> refined = RefineBoundariesAtBends(labels, curve, options);
+  int first = -1, last = -1;
+  for (int i = 0; i < 300; ++i) {
+    if (refined[i] == 1 && first < 0) first = i;
+    if (refined[i] == 1) last = i;
+  }
+  EXPECT_NEAR(first, 100, 2);
+  EXPECT_NEAR(last, 179, 2);
+  // A class-1 segment on a curve that is no steeper there is left alone.
+  std::vector<double> straight(300);
+  for (int i = 0; i < 300; ++i) straight[i] = 0.05 * i;
+  EXPECT_EQ(RefineBoundariesAtBends(labels, straight, options), labels);
+  std::string why;
+  options.fit_frames = 1;
+  EXPECT_FALSE(options.Check(&why));
+}
+
 }  // namespace
 }  // namespace ego

@@ -21,7 +21,9 @@ json FeatureOptionsToJson(const ActivityFeatureOptions& o) {
           {"heading_half_window", o.heading_half_window},
           {"scale_percentile", o.scale_percentile},
           {"min_scale", o.min_scale},
-          {"rotation_features", o.rotation_features}};
+          {"rotation_features", o.rotation_features},
+          {"edge_windows", o.edge_windows},
+          {"level_gravity", o.level_gravity}};
 }
 
 // Reads `key` of `object` into `value` when present; a wrong type is an error.
@@ -55,7 +57,7 @@ bool ActivityTrainOptions::Check(std::string* why) const {
     *why = "sample_stride must be at least 1";
     return false;
   }
-  return svm.Check(why) && smoothing.Check(why);
+  return svm.Check(why) && smoothing.Check(why) && refinement.Check(why);
 }
 
 StatusOr<ActivityModel> TrainActivityModel(ActivityTask task, FeatureKind kind,
@@ -66,8 +68,8 @@ StatusOr<ActivityModel> TrainActivityModel(ActivityTask task, FeatureKind kind,
   std::string why;
   if (!options.Check(&why)) return InvalidArgumentError("train: " + why);
   if (videos.empty()) return InvalidArgumentError("train: no labelled videos");
-  std::vector<std::vector<double>> x;
-  std::vector<int> y, groups;
+  std::vector<std::vector<double>> x, x_moving;
+  std::vector<int> y, groups, y_moving, groups_moving;
   const std::vector<std::string>& names = videos[0].features.names;
   for (size_t v = 0; v < videos.size(); ++v) {
     const LabelledFeatures& video = videos[v];
@@ -77,12 +79,26 @@ StatusOr<ActivityModel> TrainActivityModel(ActivityTask task, FeatureKind kind,
     if (video.classes.size() != video.features.rows.size()) {
       return InvalidArgumentError("train: one class a frame needed");
     }
+    if (!video.moving.empty() && video.moving.size() != video.classes.size()) {
+      return InvalidArgumentError("train: one moving label a frame needed");
+    }
     for (size_t i = 0; i < video.features.rows.size(); i += options.sample_stride) {
+      if (!video.moving.empty() && video.moving[i] >= 0) {
+        x_moving.push_back(video.features.rows[i]);
+        y_moving.push_back(video.moving[i]);
+        groups_moving.push_back(static_cast<int>(v));
+      }
       if (video.classes[i] < 0) continue;
       x.push_back(video.features.rows[i]);
       y.push_back(video.classes[i]);
       groups.push_back(static_cast<int>(v));
     }
+  }
+  const bool gate = options.motion_gate && task == ActivityTask::kStairs;
+  if (gate && x_moving.empty()) {
+    return InvalidArgumentError(
+        "train: the motion gate needs labels of stationary and moving frames (labels.json, or "
+        "CSV intervals labelled stationary, transit and stairs)");
   }
   SvmTrainSummary local;
   StatusOr<SvmClassifier> svm = SvmClassifier::Train(x, y, groups, options.svm, &local);
@@ -94,35 +110,54 @@ StatusOr<ActivityModel> TrainActivityModel(ActivityTask task, FeatureKind kind,
   model.feature_options = feature_options;
   model.feature_names = names;
   model.smoothing = options.smoothing;
+  model.refinement = options.refinement;
   model.svm = std::move(svm).value();
-  model.training = {{"videos", videos.size()},
-                    {"samples", local.samples},
-                    {"samples_class1", local.samples_class1},
-                    {"sample_stride", options.sample_stride},
-                    {"cv_folds", local.folds},
-                    {"cv_by_video", local.grouped_folds},
-                    {"cv_accuracy", local.best.accuracy},
-                    {"cv_balanced_accuracy", local.best.balanced_accuracy},
-                    {"support_vectors", local.support_vectors}};
+  if (gate) {
+    SvmTrainSummary gate_summary;
+    StatusOr<SvmClassifier> motion =
+        SvmClassifier::Train(x_moving, y_moving, groups_moving, options.svm, &gate_summary);
+    if (!motion.ok()) {
+      return Status(motion.status().code(), "motion gate: " + motion.status().message());
+    }
+    model.motion_svm = std::move(motion).value();
+    model.training["motion_gate"] = {{"samples", gate_summary.samples},
+                                     {"samples_moving", gate_summary.samples_class1},
+                                     {"cv_accuracy", gate_summary.best.accuracy},
+                                     {"cv_balanced_accuracy", gate_summary.best.balanced_accuracy},
+                                     {"support_vectors", gate_summary.support_vectors}};
+  }
+  model.training.update({{"videos", videos.size()},
+                         {"samples", local.samples},
+                         {"samples_class1", local.samples_class1},
+                         {"sample_stride", options.sample_stride},
+                         {"cv_folds", local.folds},
+                         {"cv_by_video", local.grouped_folds},
+                         {"cv_accuracy", local.best.accuracy},
+                         {"cv_balanced_accuracy", local.best.balanced_accuracy},
+                         {"support_vectors", local.support_vectors}});
   if (summary != nullptr) *summary = std::move(local);
   return model;
 }
 
 json ActivityModelToJson(const ActivityModel& model) {
   const std::array<std::string, 2> classes = ActivityClassNames(model.task);
-  return {{"format", ActivityModel::kFormat},
-          {"task", ActivityTaskName(model.task)},
-          {"features", FeatureKindName(model.feature_kind)},
-          {"feature_version", model.feature_version},
-          {"feature_options", FeatureOptionsToJson(model.feature_options)},
-          {"feature_names", model.feature_names},
-          {"classes", {classes[0], classes[1]}},
-          {"smoothing",
-           {{"method", "two-state viterbi"},
-            {"switch_probability", model.smoothing.switch_probability},
-            {"probability_floor", model.smoothing.probability_floor}}},
-          {"training", model.training},
-          {"svm", model.svm.ToJson()}};
+  json document = {{"format", ActivityModel::kFormat},
+                   {"task", ActivityTaskName(model.task)},
+                   {"features", FeatureKindName(model.feature_kind)},
+                   {"feature_version", model.feature_version},
+                   {"feature_options", FeatureOptionsToJson(model.feature_options)},
+                   {"feature_names", model.feature_names},
+                   {"classes", {classes[0], classes[1]}},
+                   {"smoothing",
+                    {{"method", "two-state viterbi"},
+                     {"switch_probability", model.smoothing.switch_probability},
+                     {"probability_floor", model.smoothing.probability_floor},
+                     {"boundary_search_frames", model.refinement.search_frames},
+                     {"boundary_fit_frames", model.refinement.fit_frames}}},
+                   {"training", model.training},
+                   {"svm", model.svm.ToJson()}};
+  if (model.motion_svm.has_value()) document["motion_svm"] = model.motion_svm->ToJson();
+  return document;
 }
 
 StatusOr<ActivityModel> ActivityModelFromJson(const json& document, const std::string& source,
@@ -167,6 +202,8 @@ StatusOr<ActivityModel> ActivityModelFromJson(const json& document, const std::s
     EGO_RETURN_IF_ERROR(ReadField(o, "scale_percentile", source, &f.scale_percentile));
     EGO_RETURN_IF_ERROR(ReadField(o, "min_scale", source, &f.min_scale));
     EGO_RETURN_IF_ERROR(ReadField(o, "rotation_features", source, &f.rotation_features));
+    EGO_RETURN_IF_ERROR(ReadField(o, "edge_windows", source, &f.edge_windows));
+    EGO_RETURN_IF_ERROR(ReadField(o, "level_gravity", source, &f.level_gravity));
     std::string why;
     if (!f.Check(&why)) return Bad(source, "feature_options: " + why);
   }
@@ -184,8 +221,13 @@ StatusOr<ActivityModel> ActivityModelFromJson(const json& document, const std::s
         ReadField(s, "switch_probability", source, &model.smoothing.switch_probability));
     EGO_RETURN_IF_ERROR(
         ReadField(s, "probability_floor", source, &model.smoothing.probability_floor));
+    EGO_RETURN_IF_ERROR(
+        ReadField(s, "boundary_search_frames", source, &model.refinement.search_frames));
+    EGO_RETURN_IF_ERROR(ReadField(s, "boundary_fit_frames", source, &model.refinement.fit_frames));
     std::string why;
-    if (!model.smoothing.Check(&why)) return Bad(source, "smoothing: " + why);
+    if (!model.smoothing.Check(&why) || !model.refinement.Check(&why)) {
+      return Bad(source, "smoothing: " + why);
+    }
   }
   if (document.contains("training")) model.training = document["training"];
   if (!document.contains("svm")) return Bad(source, "no field 'svm'");
@@ -196,6 +238,15 @@ StatusOr<ActivityModel> ActivityModelFromJson(const json& document, const std::s
                            "feature_names " + std::to_string(model.feature_names.size()));
   }
   model.svm = std::move(svm).value();
+  if (document.contains("motion_svm")) {
+    StatusOr<SvmClassifier> motion = SvmClassifier::FromJson(document["motion_svm"]);
+    if (!motion.ok()) return Bad(source, "motion_svm: " + motion.status().message());
+    if (motion->num_features() != model.svm.num_features()) {
+      return Bad(source, "motion_svm: " + std::to_string(motion->num_features()) +
+                             " features, the SVM " + std::to_string(model.svm.num_features()));
+    }
+    model.motion_svm = std::move(motion).value();
+  }
   return model;
 }
 
@@ -227,10 +278,43 @@ StatusOr<ActivityPrediction> PredictActivity(const ActivityModel& model,
   prediction.probability_class1.resize(n);
   prediction.raw.resize(n);
   for (int i = 0; i < n; ++i) {
-    prediction.probability_class1[i] = model.svm.ProbabilityOfClass1(features.rows[i]);
-    prediction.raw[i] = prediction.probability_class1[i] >= 0.5 ? 1 : 0;
+    const double p1 = model.svm.ProbabilityOfClass1(features.rows[i]);
+    prediction.probability_class1[i] = p1;
+    prediction.raw[i] = p1 >= 0.5 ? 1 : 0;
   }
   prediction.labels = SmoothTwoStateViterbi(prediction.probability_class1, model.smoothing);
+  if (model.refinement.search_frames > 0) {
+    if (static_cast<int>(features.height.size()) != n) {
+      return InvalidArgumentError(
+          "the model refines boundaries on the height curve, which only egomotion features have");
+    }
+    prediction.labels = RefineBoundariesAtBends(prediction.labels, features.height,
+                                                model.refinement, features.distance);
+  }
+  if (model.motion_svm.has_value()) {
+    // The motion gate, a segment at a time: a run of class 1 whose frames
+    // are on average more likely stationary than moving is class 0. Frame
+    // by frame it would cut the ends of flights that start from standing
+    // (the first steps are slow), see docs/activity.md.
+    std::vector<double> moving(n);
+    for (int i = 0; i < n; ++i) moving[i] = model.motion_svm->ProbabilityOfClass1(features.rows[i]);
+    for (int start = 0; start < n;) {
+      int end = start;
+      while (end < n && prediction.labels[end] == prediction.labels[start]) ++end;
+      if (prediction.labels[start] == 1) {
+        double sum = 0.0;
+        for (int i = start; i < end; ++i) sum += moving[i];
+        if (sum < 0.5 * (end - start)) {
+          for (int i = start; i < end; ++i) {
+            prediction.labels[i] = 0;
+            prediction.probability_class1[i] =
+                std::min(prediction.probability_class1[i], moving[i]);
+          }
+        }
+      }
+      start = end;
+    }
+  }
   return prediction;
 }
 

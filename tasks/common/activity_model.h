@@ -28,7 +28,15 @@ struct ActivityModel {
   ActivityFeatureOptions feature_options;
   std::vector<std::string> feature_names;
   TwoStateSmoothingOptions smoothing;
+  // After the smoothing: each change of label moved to where the height
+  // curve bends (stairs; needs egomotion features).
+  BoundaryRefinementOptions refinement;
   SvmClassifier svm;
+  // Stairs: a stationary / moving classifier on the same features; a
+  // segment of stairs whose frames are on average more likely stationary
+  // than moving becomes static, so that a still camera whose drift happens
+  // to be vertical is never climbing.
+  std::optional<SvmClassifier> motion_svm;
   nlohmann::json training = nlohmann::json::object();  // Provenance and CV figures.
 };
 
@@ -40,12 +48,19 @@ int CurrentFeatureVersion(FeatureKind kind);
 struct LabelledFeatures {
   FeatureMatrix features;
   std::vector<int> classes;
+  // For the motion gate: 1 moving (transit or stairs), 0 stationary, -1 no
+  // label; one a frame, or empty.
+  std::vector<int> moving;
 };
 
 struct ActivityTrainOptions {
   SvmTrainOptions svm;
   int sample_stride = 3;  // Train on every n-th frame (windows overlap anyway).
   TwoStateSmoothingOptions smoothing;
+  BoundaryRefinementOptions refinement;
+  // Stairs: also train the motion gate (ActivityModel::motion_svm) from
+  // LabelledFeatures::moving.
+  bool motion_gate = false;
   bool Check(std::string* why) const;
 };
 
@@ -67,9 +82,9 @@ StatusOr<ActivityModel> ReadActivityModel(const std::string& path,
                                           std::optional<ActivityTask> expected_task);
 
 struct ActivityPrediction {
-  std::vector<double> probability_class1;  // Of the SVM, a frame.
+  std::vector<double> probability_class1;  // Of the SVM, a frame (at most P(moving) where gated).
   std::vector<int> raw;                    // Per-frame argmax.
-  std::vector<int> labels;                 // After smoothing.
+  std::vector<int> labels;                 // After smoothing and boundary refinement.
 };
 
 // Features must have the model's names (the same kind, version and options).

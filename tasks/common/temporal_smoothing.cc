@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+
+#include <Eigen/Dense>
 
 namespace ego {
 
@@ -16,6 +19,116 @@ bool TwoStateSmoothingOptions::Check(std::string* why) const {
     return false;
   }
   return true;
+}
+
+bool BoundaryRefinementOptions::Check(std::string* why) const {
+  if (search_frames < 0) {
+    *why = "boundary search_frames must not be negative";
+    return false;
+  }
+  if (fit_frames < 2) {
+    *why = "boundary fit_frames must be at least 2";
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+constexpr double kSteeper = 1.25;
+
+// Least-squares fit of y = a + s_left * min(t - b, 0) + s_right * max(t - b, 0)
+// over frames [first, last]; the sum of squared residuals and the slopes.
+struct HingeFit {
+  double cost = 0.0;
+  double slope_left = 0.0;
+  double slope_right = 0.0;
+  bool ok = false;
+};
+
+HingeFit FitHinge(const std::vector<double>& x, const std::vector<double>& y, int first, int last,
+                  int b) {
+  // Normal equations of the three unknowns (a, s_left, s_right).
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d aty = Eigen::Vector3d::Zero();
+  for (int t = first; t <= last; ++t) {
+    const Eigen::Vector3d row(1.0, std::min(x[t] - x[b], 0.0), std::max(x[t] - x[b], 0.0));
+    ata += row * row.transpose();
+    aty += row * y[t];
+  }
+  HingeFit fit;
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(ata);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return fit;
+  const Eigen::Vector3d p = ldlt.solve(aty);
+  for (int t = first; t <= last; ++t) {
+    const double r =
+        p[0] + p[1] * std::min(x[t] - x[b], 0.0) + p[2] * std::max(x[t] - x[b], 0.0) - y[t];
+    fit.cost += r * r;
+  }
+  fit.slope_left = p[1];
+  fit.slope_right = p[2];
+  fit.ok = std::isfinite(fit.cost);
+  return fit;
+}
+
+}  // namespace
+
+std::vector<int> RefineBoundariesAtBends(const std::vector<int>& labels,
+                                         const std::vector<double>& curve,
+                                         const BoundaryRefinementOptions& options,
+                                         const std::vector<double>& abscissa) {
+  const int n = static_cast<int>(labels.size());
+  if (options.search_frames <= 0 || static_cast<int>(curve.size()) != n || n < 4) return labels;
+  std::vector<double> x = abscissa;
+  if (static_cast<int>(x.size()) != n) {
+    x.resize(n);
+    for (int i = 0; i < n; ++i) x[i] = i;
+  }
+  // Changes of label: labels[c - 1] != labels[c].
+  std::vector<int> changes;
+  for (int i = 1; i < n; ++i) {
+    if (labels[i] != labels[i - 1]) changes.push_back(i);
+  }
+  std::vector<int> moved = changes;
+  for (size_t k = 0; k < changes.size(); ++k) {
+    const int c = changes[k];
+    // Stay within the neighbouring segments' middles, so that boundaries
+    // cannot cross and each fit sees one bend.
+    const int low = k > 0 ? (changes[k - 1] + c) / 2 + 1 : 0;
+    const int high = k + 1 < changes.size() ? (c + changes[k + 1]) / 2 - 1 : n - 1;
+    const int first = std::max(low, c - options.search_frames - options.fit_frames);
+    const int last = std::min(high, c + options.search_frames + options.fit_frames);
+    const bool class1_right = labels[c] == 1;
+    double best = std::numeric_limits<double>::infinity();
+    int best_b = c;
+    for (int b = std::max(first + 2, c - options.search_frames);
+         b <= std::min(last - 2, c + options.search_frames); ++b) {
+      const HingeFit fit = FitHinge(x, curve, first, last, b);
+      if (!fit.ok) continue;
+      const double steep1 = std::abs(class1_right ? fit.slope_right : fit.slope_left);
+      const double steep0 = std::abs(class1_right ? fit.slope_left : fit.slope_right);
+      // Clearly steeper: a straight curve (no bend anywhere) moves nothing.
+      if (!(steep1 > kSteeper * steep0 + 1e-12)) continue;
+      // Ties (frames at one distance: standing) go to the frame nearest the
+      // smoothed change.
+      if (fit.cost < best - 1e-12 ||
+          (fit.cost <= best + 1e-12 && std::abs(b - c) < std::abs(best_b - c))) {
+        best = std::min(best, fit.cost);
+        best_b = b;
+      }
+    }
+    moved[k] = best_b;
+  }
+  // Relabel: each segment runs from its (moved) start to the next one.
+  std::vector<int> refined(n);
+  int start = 0;
+  for (size_t k = 0; k <= moved.size(); ++k) {
+    const int end = k < moved.size() ? moved[k] : n;
+    const int label = k == 0 ? labels[0] : labels[changes[k - 1]];
+    for (int i = start; i < end; ++i) refined[i] = label;
+    start = std::max(start, end);
+  }
+  return refined;
 }
 
 std::vector<int> SmoothTwoStateViterbi(const std::vector<double>& probability_class1,

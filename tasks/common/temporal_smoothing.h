@@ -24,4 +24,28 @@ struct TwoStateSmoothingOptions {
 std::vector<int> SmoothTwoStateViterbi(const std::vector<double>& probability_class1,
                                        const TwoStateSmoothingOptions& options);
 
+// Boundary refinement for a class that shows as a change of slope of a
+// curve (stairs: the cumulative height climbs on a flight and is flat, up
+// to the tilt of the gravity estimate, off it). A classifier on centred
+// windows blurs such a change over a window; the curve bends at the frame
+// itself. Each change of label is moved to the frame, within
+// `search_frames`, that best splits the curve into two straight pieces
+// joined there (least squares over +-`fit_frames` around the change, never
+// past the neighbouring changes), provided the class-1 piece is clearly
+// (1.25 times) the steeper.
+struct BoundaryRefinementOptions {
+  int search_frames = 0;  // Frames either side searched; 0: no refinement.
+  int fit_frames = 30;    // Frames either side fitted.
+  bool Check(std::string* why) const;
+};
+
+// `abscissa` (one a frame, non-decreasing) is what the curve is a function
+// of; empty: the frame index. Stairs use the distance walked: the height of
+// a flight is linear in it whatever the pace, where in time a person
+// slowing down before the steps bends the curve early.
+std::vector<int> RefineBoundariesAtBends(const std::vector<int>& labels,
+                                         const std::vector<double>& curve,
+                                         const BoundaryRefinementOptions& options,
+                                         const std::vector<double>& abscissa = {});
+
 }  // namespace ego

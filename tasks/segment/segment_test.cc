@@ -111,9 +111,18 @@ TEST(Segment, ModelFileRoundTripsAndChecksItsFeatureVersion) {
   json["feature_version"] = kEgomotionFeatureVersion + 1;
   StatusOr<ActivityModel> future = ActivityModelFromJson(json, "m.json", ActivityTask::kSegment);
   ASSERT_FALSE(future.ok());
-  EXPECT_NE(future.status().message().find("version 2, this egotask computes version 1"),
+  EXPECT_NE(future.status().message().find("version 3, this egotask computes version 2"),
             std::string::npos)
       << future.status().message();
+  // A model file of the features before the levelled gravity and the edge
+  // windows (version 1) is refused with the same one line.
+  json["feature_version"] = 1;
+  StatusOr<ActivityModel> old = ActivityModelFromJson(json, "m.json", ActivityTask::kSegment);
+  ASSERT_FALSE(old.ok());
+  EXPECT_NE(old.status().message().find("m.json: egomotion features of version 1, this egotask "
+                                        "computes version 2; train the model again"),
+            std::string::npos)
+      << old.status().message();
   json = ActivityModelToJson(model);
   json["format"] = "egotask.segment/1";
   EXPECT_FALSE(ActivityModelFromJson(json, "m.json", std::nullopt).ok());
