@@ -17,7 +17,9 @@ for seed in $SEEDS; do activity_video "$seed"; done
 # Without the rotation-rate features: they teach segment that standing means
 # looking around, so that a still camera (EuRoC) would be walking, and on the
 # test videos of scripts/bench/activity.sh they do not help stairs either
-# (docs/activity.md).
+# (docs/activity.md). The other options are the defaults of 'egotask train':
+# gravity levelled with the motion, and for stairs the edge windows and the
+# motion gate (feature version 2).
 for task in segment stairs; do
   # shellcheck disable=SC2046
   "$BIN" train "$task" $(activity_data_args est.txt $SEEDS) --no-rotation -o "models/$task.json" --quiet
