@@ -5,7 +5,8 @@
 // expressed in a frame that monocular egomotion can know.
 //
 // * Gravity: with no IMU, the mean of the camera's down axis (R * e_y) over
-//   the video; a head-mounted camera looks roughly level on average.
+//   the video (a head-mounted camera looks roughly level on average),
+//   levelled with the motion (`level_gravity`: walking is horizontal).
 // * Heading: the mean camera forward axis over +-`heading_half_window`
 //   frames, projected on the horizontal plane. The local frame is then
 //   x = right, y = down (gravity), z = forward, as the paper's X, Y and Z.
