@@ -51,6 +51,8 @@ nlohmann::json ToJson(const FastForwardSummary& s) {
           {"selected", s.selected},
           {"achieved_speedup", s.achieved_speedup},
           {"total_cost", s.total_cost},
+          {"speed_offset", s.speed_offset},
+          {"solves", s.solves},
           {"cost_time_s", s.cost_time_s},
           {"solve_time_s", s.solve_time_s}};
 }
@@ -104,8 +106,13 @@ int RunFastForward(int argc, char** argv) {
   app.add_option("--forwardness-weight", options.egosampling.forwardness_weight,
                  "EgoSampling λ_f (epipole distance from the centre, second order)")
       ->capture_default_str();
-  app.add_option("--rotation-weight", options.egosampling.rotation_weight,
-                 "EgoSampling λ_r (image motion of the rotation between the two frames)")
+  app.add_option(
+         "--rotation-weight", options.egosampling.rotation_weight,
+         "EgoSampling λ_r (rotation angle between the two frames / half-diagonal field of view)")
+      ->capture_default_str();
+  app.add_option("--speed-tolerance", options.egosampling.speed_tolerance,
+                 "EgoSampling: achieved speed-up within this fraction of the request (a cost "
+                 "added to every edge is searched; 0: off)")
       ->capture_default_str();
   app.add_option("--max-skip-factor", options.egosampling.max_skip_factor,
                  "EgoSampling: longest step, in speed-ups (tau = factor x speed-up)")

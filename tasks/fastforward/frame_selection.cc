@@ -40,7 +40,7 @@ struct EdgeGeometry {
   bool valid = false;        // Both poses known.
   bool translated = false;   // The epipole is defined.
   double forwardness = 0.0;  // F, in [0, 1].
-  double rotation = 0.0;     // R, in [0, 1].
+  double rotation = 0.0;     // R: the rotation angle over the half-diagonal field of view.
   // Where the direction of travel (or, without translation, the previous
   // optical axis) appears in frame b, offset from the centre [px]; unset off-image.
   std::optional<Eigen::Vector2d> epipole_in_b;
@@ -49,7 +49,11 @@ struct EdgeGeometry {
 class EgoSamplingCosts {
  public:
   EgoSamplingCosts(const FastForwardInput& input, const EgoSamplingOptions& options)
-      : input_(input), options_(options), half_diagonal_(input.geometry.half_diagonal()) {
+      : input_(input),
+        options_(options),
+        half_diagonal_(input.geometry.half_diagonal()),
+        half_field_of_view_(
+            std::atan(half_diagonal_ / (0.5 * (input.geometry.fx + input.geometry.fy)))) {
     // The scale reference: the median translation of one frame step.
     std::vector<double> steps;
     const size_t n = input.world_from_cam.size();
@@ -84,7 +88,10 @@ class EgoSamplingCosts {
         (world_from_b.rotation().inverse() * world_from_a.rotation()) * Eigen::Vector3d::UnitZ();
     const std::optional<Eigen::Vector2d> centre_of_a_in_b =
         ImageOffset(axis_of_a_in_b, input_.geometry);
-    g.rotation = centre_of_a_in_b ? std::min(1.0, centre_of_a_in_b->norm() / half_diagonal_) : 1.0;
+    const double centre_motion =
+        centre_of_a_in_b ? std::min(1.0, centre_of_a_in_b->norm() / half_diagonal_) : 1.0;
+    g.rotation =
+        AngularDistance(world_from_a.rotation(), world_from_b.rotation()) / half_field_of_view_;
     g.translated =
         step_length_ > 0.0 &&
         travel_in_world.norm() > options_.min_translation_fraction * step_length_ * frames;
@@ -99,7 +106,7 @@ class EgoSamplingCosts {
     } else {
       // Standing still: how far the view turned, as the image centre of a seen in b.
       g.epipole_in_b = centre_of_a_in_b;
-      g.forwardness = g.rotation;
+      g.forwardness = centre_motion;
     }
     return g;
   }
@@ -116,6 +123,7 @@ class EgoSamplingCosts {
   const FastForwardInput& input_;
   const EgoSamplingOptions& options_;
   double half_diagonal_;
+  double half_field_of_view_;  // [rad]
   double step_length_ = 0.0;
 };
 
@@ -168,6 +176,97 @@ int NodeSkipFor(const FastForwardInput& input, double frames) {
   const double span = static_cast<double>(input.frame_indices.back() - input.frame_indices.front());
   const double frames_per_node = n > 1 ? span / static_cast<double>(n - 1) : 1.0;
   return std::max(1, std::min(n - 1, static_cast<int>(std::ceil(frames / frames_per_node))));
+}
+
+// The achieved speed-up of a node path, in source frames an output frame.
+double PathSpeedup(const FastForwardInput& input, const std::vector<int>& nodes) {
+  if (nodes.size() < 2) return 0.0;
+  return static_cast<double>(input.frame_indices[static_cast<size_t>(nodes.back())] -
+                             input.frame_indices[static_cast<size_t>(nodes.front())]) /
+         static_cast<double>(nodes.size() - 1);
+}
+
+// The path of `solve(mu)`, mu a cost added to every edge, with mu chosen so
+// that the achieved speed-up is within `tolerance` (relative) of `speedup`:
+// a dearer edge means fewer, longer steps, so the number of edges of the
+// cheapest path falls with mu (the Lagrangian of a constraint on it) and the
+// speed-up rises. Searches from `*mu`: steps of `initial_step`, doubling,
+// until the request is crossed, then regula falsi (Illinois) on the speed-up;
+// at most `max_solves` solves in all. Returns the path whose speed-up came
+// closest; *mu is its offset.
+template <typename Solve>
+std::vector<int> SolveHoldingSpeed(const FastForwardInput& input, const Solve& solve,
+                                   double speedup, double tolerance, double initial_step,
+                                   int max_solves, double* mu, int* solves) {
+  std::vector<int> best = solve(*mu);
+  ++*solves;
+  if (best.empty() || tolerance <= 0.0) return best;
+  double best_error = std::abs(PathSpeedup(input, best) - speedup);
+  double best_mu = *mu;
+  // f(m): the achieved speed-up of solve(m) over the request, minus 1.
+  const auto f = [&](double m) {
+    std::vector<int> path = solve(m);
+    ++*solves;
+    if (path.empty()) return 0.0;  // Cannot happen once a path exists; ends the search.
+    const double speed = PathSpeedup(input, path);
+    if (std::abs(speed - speedup) < best_error) {
+      best_error = std::abs(speed - speedup);
+      best = std::move(path);
+      best_mu = m;
+    }
+    return speed / speedup - 1.0;
+  };
+  const auto done = [&] { return best_error <= tolerance * speedup || *solves >= max_solves; };
+  // [lo, hi]: f(lo) < 0 < f(hi).
+  double lo = *mu;
+  double hi = *mu;
+  double f_lo = PathSpeedup(input, best) / speedup - 1.0;
+  double f_hi = f_lo;
+  const bool too_fast = f_lo > 0.0;
+  double step = initial_step;
+  bool bracketed = false;
+  while (!done()) {
+    const double m = too_fast ? lo - step : hi + step;
+    const double value = f(m);
+    if ((value > 0.0) == too_fast) {
+      (too_fast ? lo : hi) = m;
+      (too_fast ? f_lo : f_hi) = value;
+      step *= 2.0;
+      continue;
+    }
+    if (too_fast) {
+      hi = lo;
+      f_hi = f_lo;
+      lo = m;
+      f_lo = value;
+    } else {
+      lo = hi;
+      f_lo = f_hi;
+      hi = m;
+      f_hi = value;
+    }
+    bracketed = true;
+    break;
+  }
+  int side = 0;  // Illinois: halve the value kept at an end twice in a row.
+  while (bracketed && !done()) {
+    double m = hi - f_hi * (hi - lo) / (f_hi - f_lo);
+    if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
+    const double value = f(m);
+    if (value > 0.0) {
+      hi = m;
+      f_hi = value;
+      if (side == 1) f_lo *= 0.5;
+      side = 1;
+    } else {
+      lo = m;
+      f_lo = value;
+      if (side == -1) f_hi *= 0.5;
+      side = -1;
+    }
+  }
+  *mu = best_mu;
+  return best;
 }
 
 }  // namespace
@@ -264,6 +363,13 @@ bool FastForwardOptions::Check(std::string* why) const {
     return fail("max_skip_factor must be at least 1 (and tau below 60000 frames)");
   }
   if (!(e.min_translation_fraction >= 0.0)) return fail("min_translation_fraction must be >= 0");
+  if (!(e.rotation_weight >= 0.0) || !std::isfinite(e.rotation_weight)) {
+    return fail("weights and caps must be finite and >= 0");
+  }
+  if (!(e.speed_tolerance >= 0.0) || !(e.speed_tolerance < 1.0)) {
+    return fail("the speed tolerance must be in [0, 1)");
+  }
+  if (e.max_second_order_solves < 1) return fail("max_second_order_solves must be at least 1");
   if (hyperlapse.window < 2 || hyperlapse.window > 60000) {
     return fail("the hyperlapse window must be 2 to 60000 frames");
   }
@@ -379,7 +485,7 @@ StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
     for (int i = 0; i < n; ++i) {
       for (int step = 1; step <= std::min(tau, n - 1 - i); ++step) {
         const EdgeGeometry g = costs.Geometry(i, i + step);
-        const double velocity = std::pow(FrameStep(input, i, step) / v - 1.0, 2);
+        const double velocity = std::pow(std::log(FrameStep(input, i, step) / v), 2);
         const double look = appearance
                                 ? HistogramDistance(input.histograms[static_cast<size_t>(i)],
                                                     input.histograms[static_cast<size_t>(i + step)])
@@ -393,16 +499,55 @@ StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
     }
     s.cost_time_s = SecondsSince(cost_start);
     const auto solve_start = std::chrono::steady_clock::now();
+    // Every edge with mu added: the speed control (EgoSamplingOptions::speed_tolerance).
+    EdgeCostTable offset_table = table;
+    const auto with_offset = [&](double mu) -> const EdgeCostTable& {
+      for (size_t k = 0; k < table.cost.size(); ++k) offset_table.cost[k] = table.cost[k] + mu;
+      return offset_table;
+    };
+    const auto first_order = [&](double mu) {
+      return ShortestPathFirstOrder(with_offset(mu), endpoint_nodes, endpoint_nodes);
+    };
+    // The first-order search is cheap (O(N tau) a solve): it finds the offset
+    // of the first-order problem, from which the second order starts.
+    double mu = 0.0;
+    int solves = 0;
+    const double step = std::max(1.0, 0.05 * o.velocity_weight);
+    const bool control = o.speed_tolerance > 0.0;
+    if (!o.second_order || control) {
+      nodes = SolveHoldingSpeed(input, first_order, v, o.speed_tolerance, step, 30, &mu, &solves);
+    }
+    const auto pair_cost_of = [&](int h, int i, int j) {
+      return o.shakiness_weight *
+             costs.EpipoleChange(geometry[static_cast<size_t>(h) * tau + (i - h - 1)],
+                                 geometry[static_cast<size_t>(i) * tau + (j - i - 1)]);
+    };
     if (o.second_order) {
-      const auto pair_cost = [&](int h, int i, int j) {
-        return o.shakiness_weight *
-               costs.EpipoleChange(geometry[static_cast<size_t>(h) * tau + (i - h - 1)],
-                                   geometry[static_cast<size_t>(i) * tau + (j - i - 1)]);
+      const auto second_order = [&](double m) {
+        return ShortestPathSecondOrder(with_offset(m), endpoint_nodes, endpoint_nodes,
+                                       pair_cost_of);
       };
-      nodes =
-          ShortestPathSecondOrder(table, endpoint_nodes, endpoint_nodes, pair_cost, &s.total_cost);
-    } else {
-      nodes = ShortestPathFirstOrder(table, endpoint_nodes, endpoint_nodes, &s.total_cost);
+      // Each edge more brings a pair more: start from the first-order offset
+      // less the mean pair cost along the first-order path.
+      double pair_sum = 0.0;
+      for (size_t k = 2; control && k < nodes.size(); ++k) {
+        pair_sum += pair_cost_of(nodes[k - 2], nodes[k - 1], nodes[k]);
+      }
+      const double mean_pair =
+          control && nodes.size() > 2 ? pair_sum / static_cast<double>(nodes.size() - 2) : 0.0;
+      mu -= mean_pair;
+      int second_solves = 0;
+      nodes = SolveHoldingSpeed(input, second_order, v, o.speed_tolerance,
+                                std::max(step, 0.5 * mean_pair), o.max_second_order_solves, &mu,
+                                &second_solves);
+      solves += second_solves;
+    }
+    s.speed_offset = mu;
+    s.solves = solves;
+    for (size_t k = 1; k < nodes.size(); ++k) {
+      s.total_cost += table.at(nodes[k - 1], nodes[k] - nodes[k - 1]);
+      if (o.second_order && k >= 2)
+        s.total_cost += pair_cost_of(nodes[k - 2], nodes[k - 1], nodes[k]);
     }
     s.solve_time_s = SecondsSince(solve_start);
   } else {

@@ -15,20 +15,33 @@
 //             e: the epipole, the mean of its positions in frames i and j; c: the centre.
 //             Without translation (standing still) the epipole is undefined and
 //             F is the displacement of the image centre under the rotation alone.
-//   V(i, j) = ((j - i) / v - 1)^2                               (speed-up v)
+//   R(i, j) = angle(R_i^-1 R_j) / atan(half diagonal / f)    (the rotation between them)
+//   V(i, j) = ln((j - i) / v)^2                               (speed-up v)
 //   A(i, j) = L1 distance of the colour histograms / 2 per channel, in [0, 1]
 //   D(h, i, j) = |e_i(h, i) - e_j(i, j)| / (half diagonal), capped at 1
 //             e_b(a, b): the epipole of (a, b) in frame b, where the direction of
 //             travel appears on the screen of the output frame b. D is the jump
 //             of the focus of expansion between consecutive output frames.
 //
-// First order:  cost(i, j) = λ_s F + λ_v V + λ_a A, a shortest path over the
-//               DAG in O(N τ).
-// Second order: cost(h, i, j) = λ_s D(h, i, j) + λ_f F(i, j) + λ_v V + λ_a A, by
-//               dynamic programming over the pairs (i, j) in O(N τ²). This is
-//               Poleg et al.'s "shakiness" (second order) and "forwardness"
+// First order:  cost(i, j) = λ_s F + λ_r R + λ_v V + λ_a A + μ, a shortest path
+//               over the DAG in O(N τ).
+// Second order: cost(h, i, j) = λ_s D(h, i, j) + λ_f F + λ_r R + λ_v V + λ_a A + μ,
+//               by dynamic programming over the pairs (i, j) in O(N τ²). This
+//               is Poleg et al.'s "shakiness" (second order) and "forwardness"
 //               (first order) split, with their weights λ_s = 1000, λ_v = 200,
-//               λ_a = 3, λ_f = 5.
+//               λ_a = 3, λ_f = 5. R is ours (λ_r = 3000): the rotation of the
+//               egomotion is what shakes the output, and the epipole terms do
+//               not see the roll nor the turns of a head sweep while walking.
+//
+// μ, the same for every edge, holds the speed-up: the number of edges of the
+// cheapest path falls as μ rises (μ is the Lagrange multiplier of a bound on
+// it), and μ is searched (regula falsi; first order, then second order from
+// there) until the achieved speed-up is within 3% of v. V alone cannot hold
+// it without pulling every step to v: a path that skips a glance or a sweep's
+// turn in one long step and takes shorter ones elsewhere is what halves the
+// shakiness. V is symmetric in the ratio (a step of v/2 costs as much as one
+// of 2 v), so that a negative μ does not make single-frame steps cheap. τ is
+// 4 v by default: longer steps reach over the turns of slow sweeps.
 //
 // Hyperlapse (Joshi et al., SIGGRAPH 2015), by the same pair DP:
 //   C(i, j) = C_m(i, j) + λ_s min(((j - i) - v)^2, τ_s),
@@ -101,14 +114,20 @@ struct FastForwardInput {
 struct EgoSamplingOptions {
   bool second_order = true;          // Pair DP with the epipole change; else the DAG path.
   double shakiness_weight = 1000.0;  // λ_s: of F (first order) or of D (second order).
-  double velocity_weight = 2000.0;   // λ_v (Poleg et al.: 200; tuned, docs/fastforward.md)
+  double velocity_weight = 200.0;    // λ_v (Poleg et al.'s 200; docs/fastforward.md)
   double appearance_weight = 3.0;    // λ_a
   double forwardness_weight = 5.0;   // λ_f, second order only.
-  // λ_r of R(i, j): the motion of the image centre under the rotation (i, j),
-  // over the half diagonal, capped at 1. Not in Poleg et al. (0 turns it off):
-  // with a trajectory the rotation between two frames is known directly.
-  double rotation_weight = 0.0;
-  double max_skip_factor = 3.0;  // τ = ceil(max_skip_factor * speed-up) frames.
+  // λ_r of R(i, j): the angle of the rotation between frames i and j over
+  // the half-diagonal field of view atan(half diagonal / f). Not in Poleg et
+  // al. (0 turns it off): with a trajectory the rotation between two frames
+  // is known directly, and it is what shakes the output.
+  double rotation_weight = 3000.0;
+  // Speed control: a cost added to every edge, searched so that the achieved
+  // speed-up is within this fraction of the request (0: no control, the
+  // velocity term alone holds the speed).
+  double speed_tolerance = 0.03;
+  int max_second_order_solves = 8;  // Of the speed control's search, second order.
+  double max_skip_factor = 4.0;     // τ = ceil(max_skip_factor * speed-up) frames.
   // A step whose translation is shorter than this fraction of the median
   // frame-to-frame step (times its frame count) has no usable epipole.
   double min_translation_fraction = 0.3;
@@ -145,8 +164,10 @@ struct FastForwardSummary {
   int max_skip = 0;  // τ [frames].
   int64_t selected = 0;
   double achieved_speedup = 0.0;  // (last - first) / (selected - 1), in source frames.
-  double total_cost = 0.0;
-  double cost_time_s = 0.0;  // Edge costs.
+  double total_cost = 0.0;        // Of the selected path, without the speed offset.
+  double speed_offset = 0.0;      // EgoSampling: the cost added to every edge to hold the speed.
+  int solves = 0;                 // EgoSampling: shortest-path solves of the speed control.
+  double cost_time_s = 0.0;       // Edge costs.
   double solve_time_s = 0.0;
 
   std::string BriefReport() const;

@@ -129,6 +129,73 @@ TEST(SelectFramesTest, EgoSamplingIsSmootherThanUniformOnAShakyWalk) {
   }
 }
 
+// A walk like the rendered ones (datasets/synth/motion.cc) at 30 fps: the
+// head sweeps in yaw, slowly (0.2-0.4 Hz, a span of 20-40 degrees), with a
+// pitch bob and roll sway a step (2 Hz), and every 7 s a quick glance of 60
+// degrees to the side and back (1.3 s). Sweeps and glances last longer than
+// 10 frames, so no sway phase recurs near every 10th frame.
+FastForwardInput SweepingWalk(int frames) {
+  FastForwardInput input;
+  input.geometry = {640, 480, 325.0, 325.0};
+  constexpr double kDeg = M_PI / 180.0;
+  double sweep_phase = 0.0;
+  for (int k = 0; k < frames; ++k) {
+    const double t = k / 30.0;
+    const double frequency = 0.3 + 0.1 * std::sin(0.05 * t);  // [Hz]
+    const double span = (30.0 + 10.0 * std::sin(0.031 * t)) * kDeg;
+    sweep_phase += 2.0 * M_PI * frequency / 30.0;
+    double glance = 0.0;
+    const double since = std::fmod(t, 7.0) - 3.0;  // A glance from 3 s to 4.3 s every 7 s.
+    if (since > 0.0 && since < 1.3) glance = 60.0 * kDeg * std::sin(M_PI * since / 1.3);
+    const double yaw = 0.5 * span * std::sin(sweep_phase) + glance;
+    const double pitch = 0.6 * kDeg * std::cos(2.0 * M_PI * 2.0 * t);
+    const double roll = 0.8 * kDeg * std::sin(2.0 * M_PI * 1.0 * t);
+    const Eigen::Quaterniond rotation =
+        Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY())) *
+        Eigen::Quaterniond(Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX())) *
+        Eigen::Quaterniond(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()));
+    const Eigen::Vector3d position(0.0, 0.015 * std::cos(2.0 * M_PI * 2.0 * t), 1.4 * t);
+    input.frame_indices.push_back(k);
+    input.world_from_cam.emplace_back(rotation, position);
+  }
+  return input;
+}
+
+TEST(SelectFramesTest, EgoSamplingHalvesTheRotationChangeOfAHeadSweep) {
+  const FastForwardInput input = SweepingWalk(1800);
+  FastForwardOptions options;
+  options.speedup = 10.0;
+  const FastForwardEvalResult eval = Evaluate(input, options);
+  EXPECT_LT(eval.speedup_deviation, 0.1);
+  EXPECT_LT(eval.selected.rotation_mean_deg, 0.5 * eval.uniform.rotation_mean_deg);
+  // Without the rotation term the path does not see the sweep's roll and
+  // pitch and skips much less of its turns.
+  options.egosampling.rotation_weight = 0.0;
+  const FastForwardEvalResult without = Evaluate(input, options);
+  EXPECT_GT(without.selected.rotation_mean_deg, eval.selected.rotation_mean_deg);
+}
+
+TEST(SelectFramesTest, TheSpeedControlHoldsTheRequestedSpeedup) {
+  const FastForwardInput input = SweepingWalk(1800);
+  for (double speedup : {5.0, 10.0, 20.0}) {
+    for (bool second_order : {false, true}) {
+      FastForwardOptions options;
+      options.speedup = speedup;
+      options.egosampling.second_order = second_order;
+      FastForwardSummary summary;
+      ASSERT_TRUE(SelectFrames(input, options, &summary).ok());
+      SCOPED_TRACE(summary.BriefReport());
+      EXPECT_NEAR(summary.achieved_speedup, speedup, 0.03 * speedup);
+      // Off, the path's own preference sets the speed: much faster here.
+      options.egosampling.speed_tolerance = 0.0;
+      FastForwardSummary free;
+      ASSERT_TRUE(SelectFrames(input, options, &free).ok());
+      EXPECT_EQ(free.solves, 1);
+      EXPECT_GT(std::abs(free.achieved_speedup - speedup), 0.03 * speedup);
+    }
+  }
+}
+
 TEST(SelectFramesTest, UniformTakesEveryVthFrame) {
   const FastForwardInput input = ShakyWalk(101, 1);
   FastForwardOptions options;
