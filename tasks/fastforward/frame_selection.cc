@@ -207,7 +207,7 @@ std::vector<int> SolveHoldingSpeed(const FastForwardInput& input, const Solve& s
   const auto f = [&](double m) {
     std::vector<int> path = solve(m);
     ++*solves;
-    if (path.empty()) return 0.0;  // Cannot happen once a path exists; ends the search.
+    if (path.empty()) return 0.0;  // Never: which edges exist does not depend on m.
     const double speed = PathSpeedup(input, path);
     if (std::abs(speed - speedup) < best_error) {
       best_error = std::abs(speed - speedup);
@@ -546,8 +546,9 @@ StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
     s.solves = solves;
     for (size_t k = 1; k < nodes.size(); ++k) {
       s.total_cost += table.at(nodes[k - 1], nodes[k] - nodes[k - 1]);
-      if (o.second_order && k >= 2)
+      if (o.second_order && k >= 2) {
         s.total_cost += pair_cost_of(nodes[k - 2], nodes[k - 1], nodes[k]);
+      }
     }
     s.solve_time_s = SecondsSince(solve_start);
   } else {
