@@ -535,12 +535,22 @@ StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
       }
       const double mean_pair =
           control && nodes.size() > 2 ? pair_sum / static_cast<double>(nodes.size() - 2) : 0.0;
-      mu -= mean_pair;
       int second_solves = 0;
-      nodes = SolveHoldingSpeed(input, second_order, v, o.speed_tolerance,
-                                std::max(step, 0.5 * mean_pair), o.max_second_order_solves, &mu,
-                                &second_solves);
+      double second_mu = mu - mean_pair;
+      std::vector<int> second = SolveHoldingSpeed(
+          input, second_order, v, o.speed_tolerance, std::max(step, 0.5 * mean_pair),
+          o.max_second_order_solves, &second_mu, &second_solves);
       solves += second_solves;
+      // The second-order speed-up jumps more with mu: when its search ends
+      // outside the tolerance and farther than the first order's, the
+      // first-order path (which sees all but D) is kept.
+      const double error_first = std::abs(PathSpeedup(input, nodes) - v);
+      const double error_second = std::abs(PathSpeedup(input, second) - v);
+      if (!control || error_second <= o.speed_tolerance * v || error_second <= error_first ||
+          nodes.empty()) {
+        nodes = std::move(second);
+        mu = second_mu;
+      }
     }
     s.speed_offset = mu;
     s.solves = solves;

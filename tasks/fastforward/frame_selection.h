@@ -29,7 +29,7 @@
 //               by dynamic programming over the pairs (i, j) in O(N τ²). This
 //               is Poleg et al.'s "shakiness" (second order) and "forwardness"
 //               (first order) split, with their weights λ_s = 1000, λ_v = 200,
-//               λ_a = 3, λ_f = 5. R is ours (λ_r = 3000): the rotation of the
+//               λ_a = 3, λ_f = 5. R is ours (λ_r = 10000): the rotation of the
 //               egomotion is what shakes the output, and the epipole terms do
 //               not see the roll nor the turns of a head sweep while walking.
 //
@@ -121,7 +121,7 @@ struct EgoSamplingOptions {
   // the half-diagonal field of view atan(half diagonal / f). Not in Poleg et
   // al. (0 turns it off): with a trajectory the rotation between two frames
   // is known directly, and it is what shakes the output.
-  double rotation_weight = 3000.0;
+  double rotation_weight = 10000.0;
   // Speed control: a cost added to every edge, searched so that the achieved
   // speed-up is within this fraction of the request (0: no control, the
   // velocity term alone holds the speed).
