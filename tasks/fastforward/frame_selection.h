@@ -36,12 +36,14 @@
 // μ, the same for every edge, holds the speed-up: the number of edges of the
 // cheapest path falls as μ rises (μ is the Lagrange multiplier of a bound on
 // it), and μ is searched (regula falsi; first order, then second order from
-// there) until the achieved speed-up is within 3% of v. V alone cannot hold
-// it without pulling every step to v: a path that skips a glance or a sweep's
-// turn in one long step and takes shorter ones elsewhere is what halves the
-// shakiness. V is symmetric in the ratio (a step of v/2 costs as much as one
-// of 2 v), so that a negative μ does not make single-frame steps cheap. τ is
-// 4 v by default: longer steps reach over the turns of slow sweeps.
+// there) until the achieved speed-up is within 3% of v; a second-order
+// search that ends farther off than the first-order path keeps that path.
+// V alone cannot hold the speed without pulling every step to v: a path
+// that skips a glance or a sweep's turn in one long step and takes shorter
+// ones elsewhere is what halves the shakiness. V is symmetric in the ratio
+// (a step of v/2 costs as much as one of 2 v), so that a negative μ does not
+// make single-frame steps cheap. τ is 4 v by default: longer steps reach
+// over the turns of slow sweeps.
 //
 // Hyperlapse (Joshi et al., SIGGRAPH 2015), by the same pair DP:
 //   C(i, j) = C_m(i, j) + λ_s min(((j - i) - v)^2, τ_s),
