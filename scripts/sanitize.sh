@@ -17,12 +17,17 @@ shift || true
 JOBS=${EGOTASK_JOBS:-2}
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
 supp="$PWD/scripts/sanitizer"
+# -O1: with instrumentation, -O3 takes some three times longer to compile (the
+# whole build is the cost of a sanitizer run on a 2-core machine) for a run
+# time that the instrumentation dominates anyway.
+OPT=${EGOTASK_SANITIZE_OPT:--O1 -DNDEBUG}
 
 case "$mode" in
   asan)
     BUILD_DIR=${EGOTASK_BUILD_DIR:-build-asan}
     if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-      cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DEGOTASK_SANITIZE=ON >/dev/null
+      cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+        -DCMAKE_CXX_FLAGS_RELEASE="$OPT" -DEGOTASK_SANITIZE=ON >/dev/null
     fi
     cmake --build "$BUILD_DIR" -j "$JOBS"
     export ASAN_OPTIONS="exitcode=86:abort_on_error=0:detect_leaks=1:detect_stack_use_after_return=0:suppressions=$supp/asan.supp"
@@ -36,7 +41,8 @@ case "$mode" in
   tsan)
     BUILD_DIR=${EGOTASK_BUILD_DIR:-build-tsan}
     if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-      cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DEGOTASK_TSAN=ON >/dev/null
+      cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+        -DCMAKE_CXX_FLAGS_RELEASE="$OPT" -DEGOTASK_TSAN=ON >/dev/null
     fi
     tests=(vo_depth_mapper_test tests_egomotion_test tests_determinism_cli_test)
     cmake --build "$BUILD_DIR" -j "$JOBS" --target egotask "${tests[@]}"
