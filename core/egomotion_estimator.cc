@@ -86,8 +86,8 @@ bool EgomotionOptions::Check(std::string* why) const {
     return false;
   }
   if (keyframe_interval < 1 || !(keyframe_distance > 0.0) || keyframe_min_usage < 0.0 ||
-      keyframe_min_usage > 1.0) {
-    *why = "keyframe interval and distance must be positive, usage in [0, 1]";
+      keyframe_min_usage > 1.0 || !(fill_below_coverage >= 0.0 && fill_below_coverage <= 1.0)) {
+    *why = "keyframe interval and distance must be positive, usage and fill coverage in [0, 1]";
     return false;
   }
   if (init_corners < 20 || !(init_min_parallax_px > 0.0) || max_init_frames < 2) {
@@ -503,6 +503,8 @@ class EgomotionEstimator::Impl {
         tracked = true;
         break;
       }
+      EGO_LOG(kDebug) << "frame " << index << ": guess " << hypothesis
+                      << (guess.from_prior ? " (prior)" : "") << ": " << result.BriefReport();
       // While lost, only the predictions: that keeps the cost bounded.
       if (lost_run_ > 0 && !guesses[std::min(hypothesis + 1, guesses.size() - 1)].from_prior) {
         break;
@@ -732,10 +734,19 @@ class EgomotionEstimator::Impl {
       world_from_new.set_scale(world_from_new.scale() / mean);
       last_motion_ = SE3d(last_motion_.rotation(), last_motion_.translation() * mean);
     }
+    const int gradient_pixels = mapper_.CountGradientPixels(*keyframe);
+    const int propagated = keyframe->depth.CountValid();
+    const double coverage = gradient_pixels > 0 ? double(propagated) / gradient_pixels : 0.0;
+    int filled = 0;
+    if (coverage < options_.fill_below_coverage) {
+      const double prior = keyframe->depth.MeanInverseDepth();
+      filled = mapper_.FillUnknown(keyframe.get(), prior > 0.0 ? static_cast<float>(prior) : 1.0f);
+    }
     const int parent_id = active_.keyframe->id;
     KeepForLoops(*active_.keyframe);
     EGO_LOG(kDebug) << "keyframe " << keyframe->id << " at frame " << index << " from keyframe "
-                    << parent_id;
+                    << parent_id << ": " << propagated << " of " << gradient_pixels
+                    << " gradient pixels propagated" << (filled > 0 ? ", the rest filled" : "");
     Archive(std::move(active_));
     active_.keyframe = std::move(keyframe);
     active_.world_from_keyframe = world_from_new;

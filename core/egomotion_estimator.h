@@ -61,6 +61,10 @@ struct EgomotionOptions {
   int keyframe_interval = 10;       // Frames between keyframes, at most [frames].
   double keyframe_distance = 0.12;  // Or when |t| * mean inverse depth exceeds this [1].
   double keyframe_min_usage = 0.6;  // Or when fewer of the keyframe's points stay in view [1].
+  // A new keyframe whose propagated depth covers less than this fraction of
+  // its gradient pixels gets the rest at its mean inverse depth with a large
+  // variance (DepthMapper::FillUnknown); 0 turns it off [1].
+  double fill_below_coverage = 0.15;
   // Two-view start.
   int init_corners = 600;              // Corners tracked for the two-view start.
   double init_min_parallax_px = 18.0;  // Median corner motion before trying [px].

@@ -25,6 +25,12 @@ struct DepthHypothesis {
   // the current baseline), as LSD-SLAM's nextStereoFrameMinID.
   uint8_t skip_updates = 0;
   bool valid = false;
+  // Set by DepthMapper::FillUnknown: a prior, not a measurement. The tracker
+  // uses it; the mapper searches the pixel's whole epipolar line as for a
+  // pixel without hypothesis (and replaces the prior by what it finds), and
+  // neither smooths its neighbours with it nor propagates it to the next
+  // keyframe.
+  bool from_prior = false;
 };
 
 // A semi-dense inverse-depth map at the resolution of a keyframe's level 0.

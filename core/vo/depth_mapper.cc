@@ -95,6 +95,7 @@ void SetHypothesis(float inverse_depth, float variance, int validity, DepthHypot
   h->blacklist = 0;
   h->skip_updates = 0;
   h->valid = true;
+  h->from_prior = false;
 }
 
 // Everything the epipolar search of one Update needs, in float.
@@ -318,9 +319,11 @@ void ObservePixel(const StereoContext& context, const DepthMapperOptions& option
     --hypothesis->skip_updates;
     return;
   }
-  if (!hypothesis->valid && hypothesis->blacklist < options.blacklist_threshold) return;
+  // A prior from FillUnknown is searched for like a pixel without hypothesis.
+  const bool measured = hypothesis->valid && !hypothesis->from_prior;
+  if (!measured && hypothesis->blacklist < options.blacklist_threshold) return;
   const float reference_inverse_depth =
-      hypothesis->valid ? hypothesis->inverse_depth_smoothed : context.reference_inverse_depth;
+      measured ? hypothesis->inverse_depth_smoothed : context.reference_inverse_depth;
 
   // The epipolar line through the pixel and the gradient condition (makeAndCheckEPL).
   const Eigen::Vector3f& c = context.frame_center_in_keyframe;
@@ -341,7 +344,7 @@ void ObservePixel(const StereoContext& context, const DepthMapperOptions& option
   ++stats->observed;
 
   StereoMatch match;
-  if (!hypothesis->valid) {
+  if (!measured) {
     const StereoOutcome outcome =
         LineStereo(context, options, x, y, line_x, line_y, 0.0f, context.reference_inverse_depth,
                    context.max_inverse_depth, &match);
@@ -429,7 +432,7 @@ std::vector<SnapshotPixel> Snapshot(const DepthMap& map) {
   std::vector<SnapshotPixel> snapshot(map.pixels().size());
   for (size_t i = 0; i < snapshot.size(); ++i) {
     const DepthHypothesis& h = map.pixels()[i];
-    snapshot[i] = {h.inverse_depth, h.variance, h.validity, h.blacklist, h.valid};
+    snapshot[i] = {h.inverse_depth, h.variance, h.validity, h.blacklist, h.valid && !h.from_prior};
   }
   return snapshot;
 }
@@ -503,7 +506,7 @@ struct PaddedSnapshot {
     for (int y = 0; y < map.height(); ++y) {
       for (int x = 0; x < map.width(); ++x) {
         const DepthHypothesis& h = map.at(x, y);
-        if (!h.valid) continue;
+        if (!h.valid || h.from_prior) continue;
         const size_t i = Index(x, y);
         inverse_depths[i] = h.inverse_depth;
         variances[i] = h.variance;
@@ -667,6 +670,9 @@ bool DepthMapperOptions::Check(std::string* why) const {
   if (!(random_variance > 0.0f && random_variance <= max_variance)) {
     return fail("random_variance must be in (0, max_variance]");
   }
+  if (!(fill_variance > 0.0f) || !std::isfinite(fill_variance)) {
+    return fail("fill_variance must be positive");
+  }
   if (points_spread_radius_px < 0 || points_spread_radius_px > 50) {
     return fail("points_spread_radius_px must be in [0, 50]");
   }
@@ -714,6 +720,41 @@ void DepthMapper::InitializeRandom(Keyframe* keyframe, uint64_t seed) const {
                     &keyframe->depth.at(x, y));
     }
   }
+}
+
+int DepthMapper::FillUnknown(Keyframe* keyframe, float inverse_depth) const {
+  assert(keyframe != nullptr && keyframe->pyramid != nullptr && inverse_depth > 0.0f);
+  const ImageLevel& level = keyframe->pyramid->level(0);
+  const int width = level.intensity.cols;
+  const int height = level.intensity.rows;
+  assert(keyframe->depth.width() == width && keyframe->depth.height() == height);
+  const float min_grad_sq = options_.min_gradient * options_.min_gradient;
+  int filled = 0;
+  for (int y = kBorder; y < height - kBorder; ++y) {
+    const float* grad_sq = level.grad_sq.ptr<float>(y);
+    for (int x = kBorder; x < width - kBorder; ++x) {
+      DepthHypothesis& h = keyframe->depth.at(x, y);
+      if (h.valid || grad_sq[x] < min_grad_sq) continue;
+      SetHypothesis(inverse_depth, options_.fill_variance, options_.random_validity, &h);
+      h.from_prior = true;
+      ++filled;
+    }
+  }
+  return filled;
+}
+
+int DepthMapper::CountGradientPixels(const Keyframe& keyframe) const {
+  assert(keyframe.pyramid != nullptr);
+  const ImageLevel& level = keyframe.pyramid->level(0);
+  const float min_grad_sq = options_.min_gradient * options_.min_gradient;
+  int count = 0;
+  for (int y = kBorder; y < level.intensity.rows - kBorder; ++y) {
+    const float* grad_sq = level.grad_sq.ptr<float>(y);
+    for (int x = kBorder; x < level.intensity.cols - kBorder; ++x) {
+      count += grad_sq[x] >= min_grad_sq ? 1 : 0;
+    }
+  }
+  return count;
 }
 
 void DepthMapper::InitializeFromPoints(
@@ -866,7 +907,7 @@ void DepthMapper::Propagate(const Keyframe& old_keyframe, const SE3d& new_from_o
     const float* old_intensity = old_level.intensity.ptr<float>(y);
     for (int x = 0; x < old_map.width(); ++x) {
       const DepthHypothesis& source = old_map.at(x, y);
-      if (!source.valid) continue;
+      if (!source.valid || source.from_prior) continue;
       const float inverse_depth = source.inverse_depth_smoothed;
       // q = d p_in_new = R K^-1 (u, v, 1) + d t: finite even at d = 0.
       const Eigen::Vector3f q = rotation_over_old_K * Eigen::Vector3f(static_cast<float>(x),

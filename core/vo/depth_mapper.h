@@ -146,6 +146,11 @@ struct DepthMapperOptions {
   float random_inverse_depth_spread = 0.5f;  // Random init: d uniform in 1 +- this [1 / unit].
   float random_variance = 0.125f;            // V of random and filled hypotheses [1 / unit^2].
   int random_validity = 20;                  // Validity of random hypotheses.
+  // V of the priors of FillUnknown [1 / unit^2]: wide (sigma 1 at a mean
+  // inverse depth of 1), so that the tracker's depth-variance weighting lets
+  // them speak for the rotation and little for the translation. Above
+  // max_variance: they are never fused, only replaced.
+  float fill_variance = 0.125f;
   // Sparse points (InitializeFromPoints) reach gradient pixels within this
   // radius, with V = (points_relative_sigma * d)^2.
   int points_spread_radius_px = 6;
@@ -189,6 +194,19 @@ class DepthMapper {
   // in 1 +- random_inverse_depth_spread with variance random_variance at
   // every pixel with gradient, nothing elsewhere. Deterministic in `seed`.
   void InitializeRandom(Keyframe* keyframe, uint64_t seed) const;
+
+  // Gives every gradient pixel without a hypothesis the prior N(inverse_depth,
+  // fill_variance) with validity random_validity, as the bootstrap does;
+  // the hypotheses it has are left alone. For a keyframe whose propagated
+  // depth covers little of its view (a fast head turn brings new scenery in
+  // while the walk adds too little baseline to triangulate it): the new
+  // pixels then constrain the rotation, which barely depends on their depth,
+  // and stereo refines them from the prior like any other hypothesis.
+  // Returns the number of pixels given the prior.
+  int FillUnknown(Keyframe* keyframe, float inverse_depth) const;
+
+  // Gradient pixels of level 0 that can carry a hypothesis (inside the border).
+  int CountGradientPixels(const Keyframe& keyframe) const;
 
   // A start from sparse two-view points (pixel, inverse depth): each point's
   // inverse depth reaches the gradient pixels within points_spread_radius_px

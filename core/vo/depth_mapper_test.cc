@@ -561,5 +561,81 @@ TEST_F(DepthMapperTest, InitializeFromPointsSpreadsSparseDepths) {
   }
 }
 
+// FillUnknown's priors: only where there is no hypothesis; searched for over
+// the whole epipolar line and replaced by what stereo finds (a prior three
+// times the true inverse depth, whose +-2 sigma range misses it, does not
+// hold the pixel); never propagated to the next keyframe.
+TEST_F(DepthMapperTest, FilledPriorsAreReplacedByMeasurementsAndNotPropagated) {
+  const DepthMapper mapper;
+  Keyframe keyframe = MakeKeyframe(*keyframe_view_);
+  InitializeFromTruth(*keyframe_view_, mapper.options(), 0.01, &keyframe);
+  // Forget the left half.
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 320; ++x) keyframe.depth.at(x, y) = DepthHypothesis();
+  }
+  const int kept = keyframe.depth.CountValid();
+  const int gradient_pixels = mapper.CountGradientPixels(keyframe);
+  EXPECT_EQ(gradient_pixels, CountGradientPixels(keyframe, mapper.options()));
+  const int filled = mapper.FillUnknown(&keyframe, 3.0f);
+  EXPECT_GT(filled, gradient_pixels / 4);
+  EXPECT_EQ(keyframe.depth.CountValid(), kept + filled);
+  int priors_left = 0;
+  int priors_right = 0;
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 640; ++x) {
+      const DepthHypothesis& h = keyframe.depth.at(x, y);
+      if (!h.from_prior) continue;
+      EXPECT_TRUE(h.valid);
+      EXPECT_EQ(h.inverse_depth, 3.0f);
+      EXPECT_EQ(h.variance, mapper.options().fill_variance);
+      (x < 320 ? priors_left : priors_right) += 1;
+    }
+  }
+  // The right half kept its (true) hypotheses; the gradient pixels there
+  // without one (image border, no true depth) got the prior.
+  EXPECT_EQ(priors_left + priors_right, filled);
+  EXPECT_GT(priors_left, 10 * priors_right);
+
+  for (int k = 1; k <= 8; ++k) {
+    const SE3d world_from_frame =
+        Pose(0.25 * k, -0.1 * k, Eigen::Vector3d(0.02 * k, -0.004 * k, 0.0125 * k));
+    const View frame = RenderView(*scene_, world_from_frame, 100 + k);
+    mapper.Update(&keyframe, *frame.pyramid, ToMapUnits(world_from_frame.inverse()));
+  }
+  int measured_left = 0;
+  int priors_after = 0;
+  std::vector<double> errors;
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 320; ++x) {
+      const DepthHypothesis& h = keyframe.depth.at(x, y);
+      if (!h.valid) continue;
+      if (h.from_prior) {
+        ++priors_after;
+        continue;
+      }
+      const float truth = TrueInverseDepth(*keyframe_view_, x, y);
+      if (!(truth > 0.0f)) continue;
+      ++measured_left;
+      errors.push_back(std::abs(h.inverse_depth_smoothed - truth) / truth);
+    }
+  }
+  std::printf(
+      "left half: %d priors, after 8 frames %d measured (median error %.2f %%), %d priors\n",
+      priors_left, measured_left, 100.0 * Median(errors), priors_after);
+  EXPECT_GT(measured_left, priors_left / 3);
+  EXPECT_LT(Median(errors), 0.03);
+
+  ASSERT_GT(priors_after, 0);
+  const SE3d world_from_new = Pose(1.0, -0.5, Eigen::Vector3d(0.05, -0.01, 0.1));
+  const View new_view = RenderView(*scene_, world_from_new, 400);
+  Keyframe next = MakeKeyframe(new_view);
+  next.id = 1;
+  mapper.Propagate(keyframe, ToMapUnits(world_from_new.inverse()), &next);
+  int propagated_priors = 0;
+  for (const DepthHypothesis& h : next.depth.pixels()) propagated_priors += h.from_prior ? 1 : 0;
+  EXPECT_EQ(propagated_priors, 0);
+  EXPECT_GT(next.depth.CountValid(), 0);
+}
+
 }  // namespace
 }  // namespace ego
