@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -263,19 +262,19 @@ TEST(SelectFramesTest, RejectsBadInput) {
   EXPECT_FALSE(SelectFrames(input, options).ok());
 }
 
-TEST(SelectFramesTest, TenThousandFramesInUnderASecond) {
+// A long video: a complete path at the requested speed. (Its time, under a
+// second, is measured by scripts/bench/fastforward.sh, not here.)
+TEST(SelectFramesTest, TenThousandFramesAtTheRequestedSpeed) {
   const FastForwardInput input = ShakyWalk(10000, 7);
   for (FastForwardMethod method :
        {FastForwardMethod::kEgoSampling, FastForwardMethod::kHyperlapse}) {
     FastForwardOptions options;
     options.method = method;
     options.speedup = 10.0;
-    const auto start = std::chrono::steady_clock::now();
     FastForwardSummary summary;
     ASSERT_TRUE(SelectFrames(input, options, &summary).ok());
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_LT(seconds, 1.0) << summary.BriefReport();
+    EXPECT_EQ(summary.frames, 10000);
+    EXPECT_NEAR(summary.achieved_speedup, 10.0, 0.5) << summary.BriefReport();
   }
 }
 
