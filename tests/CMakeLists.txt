@@ -21,3 +21,10 @@ egotask_add_test(interrupt_cli_test SRCS interrupt_cli_test.cc
                  DEPS ego_datasets nlohmann_json::nlohmann_json TIMEOUT 600)
 egotask_add_test(determinism_cli_test SRCS determinism_cli_test.cc
                  DEPS nlohmann_json::nlohmann_json TIMEOUT 600)
+
+# GCC 12's -Wmaybe-uninitialized gives false positives inside libstdc++'s
+# std::regex (its std::function states) under ASan/UBSan instrumentation.
+if((EGOTASK_SANITIZE OR EGOTASK_FUZZ) AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(bad_input_cli_test.cc determinism_cli_test.cc report_cli_test.cc
+    PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()

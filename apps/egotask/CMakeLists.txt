@@ -17,6 +17,11 @@ egotask_add_executable(egotask
 # The default activity models: found at run time beside an installed binary
 # (share/egotask/models), else in the source tree (compiled in for build trees).
 target_compile_definitions(egotask PRIVATE EGOTASK_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
+# GCC 12's -Wmaybe-uninitialized gives false positives inside libstdc++'s
+# std::regex (its std::function states) under ASan/UBSan instrumentation.
+if((EGOTASK_SANITIZE OR EGOTASK_FUZZ) AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(egotask PRIVATE -Wno-maybe-uninitialized)
+endif()
 install(TARGETS egotask RUNTIME DESTINATION bin)
 install(FILES ${PROJECT_SOURCE_DIR}/models/segment.json ${PROJECT_SOURCE_DIR}/models/stairs.json
   DESTINATION share/egotask/models OPTIONAL)
