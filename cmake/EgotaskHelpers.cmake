@@ -57,6 +57,10 @@ function(egotask_add_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # Instrumented code runs several times slower: so does every time limit.
+  if(EGOTASK_SANITIZE OR EGOTASK_TSAN)
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 4")
+  endif()
   # Tests find the shared data folder and the egotask binary through the environment.
   set_tests_properties(${folder}/${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT}
     ENVIRONMENT "EGOTASK_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data;EGOTASK_BIN=$<TARGET_FILE:egotask>"
