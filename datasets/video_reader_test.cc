@@ -548,7 +548,13 @@ TEST(VideoReaderSharedDataTest, StaticCameraAvi) {
   while (status >> key && key != "VmRSS:") {
   }
   status >> rss_at_end_kb;
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer keeps freed memory in quarantine, so the RSS grows
+  // there by design; its leak checker covers what this bound would catch.
+  (void)rss_at_end_kb;
+#else
   EXPECT_LT(rss_at_end_kb - rss_at_100_kb, 16 * 1024);
+#endif
 }
 
 }  // namespace
