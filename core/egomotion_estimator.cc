@@ -98,6 +98,15 @@ bool EgomotionOptions::Check(std::string* why) const {
     *why = "relocalisation: recent keyframes >= 0, tries >= 1, a positive angle";
     return false;
   }
+  if (!(motion_prior_weight >= 0.0) || !(motion_prior_sigma_fraction >= 0.0) ||
+      !(motion_prior_sigma_min > 0.0)) {
+    *why = "motion prior: weight and sigma fraction >= 0, minimum sigma > 0";
+    return false;
+  }
+  if (check_keyframe_rotations && (rotation_check_span < 1 || !rotation_check.Check(why))) {
+    if (rotation_check_span < 1) *why = "rotation_check_span must be at least 1";
+    return false;
+  }
   if (max_lost_frames < 1 || !(max_rotation_hypothesis_deg >= 0.0)) {
     *why = "max_lost_frames must be at least 1";
     return false;
@@ -109,8 +118,9 @@ std::string EgomotionSummary::BriefReport() const {
   std::ostringstream out;
   out << frames << " frames: " << tracked << " tracked, " << interpolated << " interpolated, "
       << lost << " lost; " << keyframes << " keyframes, " << relocalisations << " relocalisations, "
-      << loops << " loops, " << rotation_corrections << " rotation corrections, " << breaks
-      << " breaks (" << initialization << " start)";
+      << loops << " loops, " << rotation_corrections << " rotation corrections, "
+      << rotation_checks_applied << " keyframe rotations from 2D, " << breaks << " breaks ("
+      << initialization << " start)";
   return out.str();
 }
 
@@ -468,6 +478,23 @@ class EgomotionEstimator::Impl {
     return SE3d(alignment.current_from_previous, last_motion_.translation());
   }
 
+  // Where the walk so far puts this frame's camera centre (CenterPrior):
+  // one more step of the last velocity, in the keyframe's frame.
+  CenterPrior MotionPrior() const {
+    CenterPrior prior;
+    if (options_.motion_prior_weight <= 0.0 || tracked_run_ < 2) return prior;
+    const Eigen::Matrix3d keyframe_from_last =
+        last_frame_from_keyframe_.rotation().matrix().transpose();
+    const Eigen::Vector3d last_centre =
+        -keyframe_from_last * last_frame_from_keyframe_.translation();
+    const Eigen::Vector3d velocity = -keyframe_from_last * last_motion_.translation();
+    prior.centre = last_centre + velocity;
+    prior.sigma =
+        options_.motion_prior_sigma_fraction * velocity.norm() + options_.motion_prior_sigma_min;
+    prior.weight = options_.motion_prior_weight;
+    return prior;
+  }
+
   FrameEstimate TrackAndMap(const cv::Mat& working, double timestamp_s, int64_t index,
                             bool record = true) {
     const auto pyramid = MakePyramid(working);
@@ -485,15 +512,20 @@ class EgomotionEstimator::Impl {
     // the lower residual wins.
     const std::optional<SE3d> prior_motion = RotationPrior(*pyramid);
     previous_pyramid_ = pyramid;
+    if (prior_motion) {
+      EGO_LOG(kDebug) << "frame " << index << ": rotation prior ["
+                      << (prior_motion->rotation().Log() * (180.0 / M_PI)).transpose() << "] deg";
+    }
     const Clock::time_point track_start = Clock::now();
     TrackingResult result;
     bool tracked = false;
     size_t hypothesis = 0;
     const std::vector<Hypothesis> guesses = Hypotheses(prior_motion);
+    const CenterPrior centre_prior = MotionPrior();
     for (; hypothesis < guesses.size(); ++hypothesis) {
       const Hypothesis& guess = guesses[hypothesis];
       result = tracker_.Track(*active_.keyframe, *pyramid, guess.frame_from_keyframe, brightness_,
-                              guess.skip_sparse_levels);
+                              guess.skip_sparse_levels, centre_prior);
       if (result.ok && !PlausibleAfterLoss(result)) {
         result.ok = false;
         result.message = "residual " + std::to_string(result.residual_rms) +
@@ -521,7 +553,7 @@ class EgomotionEstimator::Impl {
           if (!guess.from_prior) continue;
           const TrackingResult second =
               tracker_.Track(*active_.keyframe, *pyramid, guess.frame_from_keyframe, brightness_,
-                             guess.skip_sparse_levels);
+                             guess.skip_sparse_levels, centre_prior);
           EGO_LOG(kDebug) << "frame " << index << ": tracked rotation " << disagreement_deg
                           << " deg off the prior; residual " << result.residual_rms << " vs "
                           << second.residual_rms << " from the prior"
@@ -551,6 +583,7 @@ class EgomotionEstimator::Impl {
 
     if (!tracked) {
       ++lost_run_;
+      tracked_run_ = 0;
       // Dead reckoning: the next frame is predicted from this one, with the
       // measured rotation when there is one.
       const SE3d predicted = prior_motion.value_or(last_motion_) * last_frame_from_keyframe_;
@@ -575,6 +608,7 @@ class EgomotionEstimator::Impl {
     }
 
     lost_run_ = 0;
+    ++tracked_run_;
     typical_residual_ = typical_residual_ > 0.0
                             ? 0.9 * typical_residual_ + 0.1 * result.residual_rms
                             : result.residual_rms;
@@ -598,6 +632,11 @@ class EgomotionEstimator::Impl {
         distance > options_.keyframe_distance || result.point_usage < options_.keyframe_min_usage) {
       CompletePendingUpdate();
       SwitchKeyframe(pyramid, working, timestamp_s, index, frame_from_keyframe);
+      // The frame is the new keyframe: its pose is the keyframe's, which the
+      // rotation check may have corrected.
+      estimate.world_from_cam = ComposePose(active_.world_from_keyframe, SE3d());
+      estimate.keyframe_id = active_.keyframe->id;
+      estimate.keyframe_from_cam = SE3d();
     }
     if (record) estimates_.push_back(estimate);
     return estimate;
@@ -726,6 +765,7 @@ class EgomotionEstimator::Impl {
     mapper_.Propagate(*active_.keyframe, frame_from_keyframe, keyframe.get());
 
     Sim3d world_from_new = active_.world_from_keyframe * Sim3d(frame_from_keyframe.inverse());
+    CheckKeyframeRotation(working, keyframe->id, index, &world_from_new);
     // Mean inverse depth back to 1: depths scale by `mean`, so the keyframe's
     // unit is 1/mean of the old one in world terms.
     const double mean = keyframe->depth.MeanInverseDepth();
@@ -808,6 +848,67 @@ class EgomotionEstimator::Impl {
   }
 
   // New rotations of keyframes from rotation averaging; positions stay.
+  // The rotation check of a new keyframe (EgomotionOptions::rotation_check):
+  // against the keyframe rotation_check_span keyframes back (drift that
+  // stays under the threshold between neighbours adds up over a few), or the
+  // parent when that pair has no 2D rotation. When CheckRotation says so,
+  // the new keyframe's world rotation becomes the old one's composed with
+  // the 2D rotation; its position stays.
+  // The frames after keyframe frame `from` and before the new keyframe at
+  // frame `to` turn by a growing part of the new keyframe's correction
+  // (world-frame rotation), so that the trajectory does not jump at it.
+  void SpreadCorrection(int64_t from, int64_t to, const SO3d& correction) {
+    if (to <= from) return;
+    const Eigen::Vector3d log = correction.Log();
+    for (auto it = estimates_.rbegin(); it != estimates_.rend() && it->index > from; ++it) {
+      if (it->index >= to) continue;
+      const double alpha = static_cast<double>(it->index - from) / static_cast<double>(to - from);
+      it->world_from_cam = SE3d(SO3d::Exp(alpha * log) * it->world_from_cam.rotation(),
+                                it->world_from_cam.translation());
+    }
+  }
+
+  void CheckKeyframeRotation(const cv::Mat& working, int id, int64_t frame_index,
+                             Sim3d* world_from_new) {
+    if (!options_.check_keyframe_rotations) return;
+    const Clock::time_point start = Clock::now();
+    auto features = std::make_shared<const PairwiseFeatures>(
+        ExtractPairwiseFeatures(working, options_.rotation_check.pairwise));
+    std::vector<const CheckedKeyframe*> candidates;
+    if (!checked_keyframes_.empty()) candidates.push_back(&checked_keyframes_.front());
+    if (checked_keyframes_.size() > 1) candidates.push_back(&checked_keyframes_.back());
+    for (const CheckedKeyframe* old : candidates) {
+      const auto pose = keyframe_poses_.find(old->id);
+      if (pose == keyframe_poses_.end()) continue;
+      const SO3d world_from_old = pose->second.rotation();
+      const SO3d tracked = world_from_new->rotation().inverse() * world_from_old;
+      const RotationCheck check = CheckRotation(*old->features, *features, working_camera(),
+                                                tracked, options_.rotation_check);
+      if (!check.measured) continue;
+      EGO_LOG(kDebug) << "keyframe " << old->id << " -> " << id << ": 2D rotation "
+                      << PairwiseModelName(check.rotation.model) << " " << check.rotation.inliers
+                      << "/" << check.rotation.matches << " inliers, sigma "
+                      << check.rotation.sigma_deg << " deg, " << check.disagreement_deg
+                      << " deg from the tracked one; 2D ["
+                      << (check.rotation.b_from_a.Log() * (180.0 / M_PI)).transpose()
+                      << "] tracked [" << (tracked.Log() * (180.0 / M_PI)).transpose() << "]"
+                      << (check.replace ? ", replaced" : "");
+      if (check.replace) {
+        const SO3d corrected = world_from_old * check.rotation.b_from_a.inverse();
+        SpreadCorrection(old->frame_index, frame_index,
+                         corrected * world_from_new->rotation().inverse());
+        *world_from_new = Sim3d(world_from_new->scale(), corrected, world_from_new->translation());
+        ++summary_.rotation_checks_applied;
+      }
+      break;
+    }
+    checked_keyframes_.push_back({id, frame_index, std::move(features)});
+    while (static_cast<int>(checked_keyframes_.size()) > options_.rotation_check_span) {
+      checked_keyframes_.pop_front();
+    }
+    summary_.time_s["rotation_check"] += SecondsSince(start);
+  }
+
   void ApplyCorrection(const LocalLoopCloser::Correction& correction) {
     for (const auto& [id, rotation] : correction.world_from_keyframe) {
       const auto found = keyframe_poses_.find(id);
@@ -872,6 +973,7 @@ class EgomotionEstimator::Impl {
     previous_pyramid_ = nullptr;
     recent_.clear();
     loop_keyframes_.clear();  // The new segment has a map (and a scale) of its own.
+    checked_keyframes_.clear();
     buffer_.clear();
     reference_ = 0;
     BufferedFrame frame{index, timestamp_s, working, {}};
@@ -930,6 +1032,14 @@ class EgomotionEstimator::Impl {
   int segment_ = 0;
   SE3d last_frame_from_keyframe_;
   SE3d last_motion_;  // cam_k from cam_k-1, in the keyframe's unit.
+  // The last rotation_check_span keyframes with their ORB features, oldest first.
+  struct CheckedKeyframe {
+    int id;
+    int64_t frame_index;
+    std::shared_ptr<const PairwiseFeatures> features;
+  };
+  std::deque<CheckedKeyframe> checked_keyframes_;
+  int tracked_run_ = 0;  // Frames tracked in a row (last_motion_ measured from 2 of them).
   std::shared_ptr<const ImagePyramid> previous_pyramid_;  // Of the last frame tracked or lost.
   std::deque<ActiveKeyframe> recent_;                     // Newest first, for relocalisation.
   double typical_residual_ = 0.0;  // Running mean of the tracked frames' residuals.

@@ -56,6 +56,31 @@ struct EgomotionOptions {
   bool use_rotation_prior = true;
   RotationAlignerOptions rotation_prior;
   double rotation_prior_check_deg = 2.0;  // Track from the prior too above this disagreement.
+  // Motion prior (CenterPrior): each frame's camera centre is expected where
+  // the walk so far leads, the velocity constant in the keyframe's frame (not
+  // the camera's: a head turn does not change where the body walks), with
+  // sigma = fraction * |velocity| + minimum. Used only after two tracked
+  // frames in a row; weight 0 turns it off. Off by default (`--motion-prior
+  // 4` turns it on): at weight 4 it keeps the sideways walk of corridor_walk
+  // seed 3 after a 70-degree head turn (rotation RMS 23 -> 9 deg with the
+  // rotation check) but holds corridor_walk seed 1 in a pitch drift (6 -> 63
+  // deg); docs/egomotion.md, "Motion prior".
+  double motion_prior_weight = 0.0;          // [grey levels^2] per sigma^2.
+  double motion_prior_sigma_fraction = 0.5;  // [1]
+  double motion_prior_sigma_min = 0.01;      // [keyframe units]
+
+  // Rotation check of each new keyframe (CheckRotation): the depth-free 2D
+  // rotation from its parent replaces the tracked one when they disagree and
+  // the 2D estimate is well determined. On corridor_walk seed 1 such 2D
+  // rotations are within 0.3 deg of the truth where the tracked ones are 2-5
+  // deg off. The keyframe's world rotation is corrected, its depth map (in
+  // its own frame) kept.
+  bool check_keyframe_rotations = true;
+  RotationCheckOptions rotation_check;
+  // Checked against the keyframe this many back (the parent: 1) [keyframes].
+  // 4 catches drift that stays under the threshold per keyframe but makes
+  // the corrections jumps of up to 20 deg; 1 was better on our benchmark.
+  int rotation_check_span = 1;
 
   // Keyframes.
   int keyframe_interval = 10;       // Frames between keyframes, at most [frames].
@@ -124,6 +149,7 @@ struct EgomotionSummary {
   int loop_edges = 0;                    // Edges over all rotation averaging runs.
   int rotation_corrections = 0;          // Rotation averaging results applied.
   int reinitializations = 0;             // Translations re-estimated after a correction.
+  int rotation_checks_applied = 0;       // Keyframe rotations replaced by the 2D rotation.
   double max_correction_deg = 0.0;       // Largest rotation change of a keyframe [deg].
   std::string initialization;            // "two-view" or "random" (of the first segment).
   std::map<std::string, double> time_s;  // Wall time per stage.

@@ -97,6 +97,14 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
                  "1: everything in one thread; 2: depth mapping in a worker thread (same result)")
       ->check(CLI::Range(1, 2))
       ->capture_default_str();
+  app.add_option("--motion-prior", options->engine.motion_prior_weight,
+                 "Weight of the walking-motion prior on each frame's camera centre [grey "
+                 "levels^2 per sigma^2]; 0 turns it off")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_flag("--rotation-check,!--no-rotation-check", options->engine.check_keyframe_rotations,
+               "Check each new keyframe's tracked rotation against the depth-free 2D rotation "
+               "from its parent and take the 2D one when they disagree (default on)");
   // Ablations of the paper's contribution (section 4).
   app.add_flag("--loop-closure,!--no-loop-closure", options->engine.loop.detect_loops,
                "Close short local loops and correct rotations by rotation averaging (off by "

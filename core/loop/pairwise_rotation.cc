@@ -333,6 +333,30 @@ bool PairwiseRotationOptions::Check(std::string* why) const {
   return true;
 }
 
+bool RotationCheckOptions::Check(std::string* why) const {
+  if (!(max_disagreement_deg > 0.0) || min_inliers < 5 || !(max_sigma_deg > 0.0)) {
+    *why = "rotation check: a positive disagreement, at least 5 inliers, a positive sigma";
+    return false;
+  }
+  return pairwise.Check(why);
+}
+
+RotationCheck CheckRotation(const PairwiseFeatures& a, const PairwiseFeatures& b,
+                            const PinholeCamera& camera, const SO3d& b_from_a,
+                            const RotationCheckOptions& options) {
+  RotationCheck check;
+  const StatusOr<PairwiseRotation> measured =
+      EstimatePairwiseRotation(a, b, camera, options.pairwise);
+  if (!measured.ok()) return check;
+  check.measured = true;
+  check.rotation = *measured;
+  check.disagreement_deg = AngularDistance(measured->b_from_a, b_from_a) * 180.0 / M_PI;
+  check.replace = check.disagreement_deg > options.max_disagreement_deg &&
+                  measured->inliers >= options.min_inliers &&
+                  measured->sigma_deg <= options.max_sigma_deg;
+  return check;
+}
+
 const char* PairwiseModelName(PairwiseRotation::Model model) {
   return model == PairwiseRotation::Model::kEssential ? "essential" : "rotation";
 }

@@ -119,6 +119,35 @@ StatusOr<PairwiseRotation> EstimatePairwiseRotation(const cv::Mat& gray_a, const
 
 const char* PairwiseModelName(PairwiseRotation::Model model);
 
+// A check of a rotation measured by other means (the direct tracker's, from
+// a depth map) against the 2D rotation of the same pair of images. Tracking
+// is locally consistent but can settle on a bent world (in forward motion a
+// pitch rate traded for a tilt of the floor's depth; walking along a wall
+// with the head turned to it, a yaw for the sideways step) and then turn by
+// degrees between keyframes; the 2D rotation, from the images alone, does
+// not follow it. Only a well-determined 2D estimate overrides: its gross
+// errors (10-20 deg on blurred frames) come with few inliers or a large sigma.
+struct RotationCheckOptions {
+  double max_disagreement_deg = 2.0;  // Above it the 2D rotation replaces the other [deg].
+  int min_inliers = 100;              // Of the 2D estimate, to replace.
+  double max_sigma_deg = 0.2;         // The 2D estimate's own sigma, to replace [deg].
+  PairwiseRotationOptions pairwise;
+  bool Check(std::string* why) const;
+};
+
+struct RotationCheck {
+  bool measured = false;          // A 2D rotation was estimated.
+  PairwiseRotation rotation;      // It, when measured.
+  double disagreement_deg = 0.0;  // Between it and the checked rotation.
+  bool replace = false;           // The 2D rotation should replace the checked one.
+};
+
+// Checks `b_from_a` (cam_b_from_cam_a) against the 2D rotation of the
+// features' images. The options must pass Check.
+RotationCheck CheckRotation(const PairwiseFeatures& a, const PairwiseFeatures& b,
+                            const PinholeCamera& camera, const SO3d& b_from_a,
+                            const RotationCheckOptions& options);
+
 namespace internal {
 
 // r = pi(K R a) - x_b and dr/d(delta) (2x3); false when R a is not in front.

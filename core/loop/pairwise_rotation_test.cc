@@ -195,5 +195,56 @@ TEST(PairwiseRotationJacobians, SampsonResidual) {
               0.0, 1e-12);
 }
 
+TEST(CheckRotation, ReplacesATrackedRotationThatTurnedAway) {
+  // A step through the room with a turn: the 2D rotation is within 0.5 deg.
+  const PinholeCamera camera = TestCamera();
+  const SE3d world_from_a(AxisAngle(-20.0, {0.0, 1.0, 0.0}), Eigen::Vector3d(0.2, 0.0, -0.5));
+  const SE3d world_from_b(world_from_a.rotation() * AxisAngle(12.0, {0.2, 1.0, 0.0}),
+                          world_from_a.translation() + Eigen::Vector3d(0.35, 0.05, 0.2));
+  const RotationCheckOptions options;
+  std::string why;
+  ASSERT_TRUE(options.Check(&why)) << why;
+  const PairwiseFeatures a = ExtractPairwiseFeatures(RenderRoom(camera, world_from_a), {});
+  const PairwiseFeatures b = ExtractPairwiseFeatures(RenderRoom(camera, world_from_b), {});
+  const SO3d truth = BFromA(world_from_a.rotation(), world_from_b.rotation());
+
+  // Tracked 5 deg off in pitch (a bent world): replaced by the 2D rotation.
+  const RotationCheck bent =
+      CheckRotation(a, b, camera, AxisAngle(5.0, {1.0, 0.0, 0.0}) * truth, options);
+  ASSERT_TRUE(bent.measured);
+  EXPECT_TRUE(bent.replace) << bent.rotation.inliers << " inliers, sigma "
+                            << bent.rotation.sigma_deg;
+  EXPECT_NEAR(bent.disagreement_deg, 5.0, 0.5);
+  EXPECT_LT(AngularDistance(bent.rotation.b_from_a, truth) / kDeg, 0.5);
+
+  // Tracked right: kept.
+  const RotationCheck right = CheckRotation(a, b, camera, truth, options);
+  ASSERT_TRUE(right.measured);
+  EXPECT_FALSE(right.replace);
+  EXPECT_LT(right.disagreement_deg, 0.5);
+
+  // A 2D estimate that is not well determined never replaces.
+  RotationCheckOptions strict = options;
+  strict.min_inliers = bent.rotation.inliers + 1;
+  EXPECT_FALSE(
+      CheckRotation(a, b, camera, AxisAngle(5.0, {1.0, 0.0, 0.0}) * truth, strict).replace);
+  strict = options;
+  strict.max_sigma_deg = 0.5 * bent.rotation.sigma_deg;
+  EXPECT_FALSE(
+      CheckRotation(a, b, camera, AxisAngle(5.0, {1.0, 0.0, 0.0}) * truth, strict).replace);
+
+  // Nothing to match (a blank image): no measurement, nothing replaced.
+  const PairwiseFeatures blank = ExtractPairwiseFeatures(
+      cv::Mat(camera.height(), camera.width(), CV_8UC1, cv::Scalar(128)), {});
+  const RotationCheck none = CheckRotation(a, blank, camera, truth, options);
+  EXPECT_FALSE(none.measured);
+  EXPECT_FALSE(none.replace);
+
+  RotationCheckOptions invalid = options;
+  invalid.min_inliers = 0;
+  EXPECT_FALSE(invalid.Check(&why));
+  EXPECT_NE(why.find("rotation check"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ego

@@ -224,6 +224,7 @@ StereoOutcome LineStereo(const StereoContext& context, const DepthMapperOptions&
   }
   std::array<float, kMaxSearchSamples> errors;
   int best = 0;
+  float best_error = std::numeric_limits<float>::infinity();  // Also with no sample.
   for (int i = 0; i < num_samples; ++i) {
     float ssd = 0.0f;
     for (int k = 0; k < 5; ++k) {
@@ -231,9 +232,11 @@ StereoOutcome LineStereo(const StereoContext& context, const DepthMapperOptions&
       ssd += r * r;
     }
     errors[static_cast<size_t>(i)] = ssd;
-    if (ssd < errors[static_cast<size_t>(best)]) best = i;
+    if (ssd < best_error) {
+      best_error = ssd;
+      best = i;
+    }
   }
-  float best_error = errors[static_cast<size_t>(best)];
   if (best_error > 4.0f * options.max_ssd) return StereoOutcome::kNotFound;
 
   // A clear winner: every position that is not a neighbour of the best one

@@ -484,10 +484,22 @@ void DirectTracker::SetKeyframe(const Keyframe& keyframe) {
   }
 }
 
+Eigen::Vector3d CenterPriorResidual(const CenterPrior& prior, const SE3d& frame_from_keyframe,
+                                    Eigen::Matrix<double, 3, 6>* d_residual_d_xi) {
+  const Eigen::Matrix3d keyframe_from_frame_rotation =
+      frame_from_keyframe.rotation().matrix().transpose();
+  const Eigen::Vector3d centre = -keyframe_from_frame_rotation * frame_from_keyframe.translation();
+  if (d_residual_d_xi != nullptr) {
+    d_residual_d_xi->setZero();
+    d_residual_d_xi->leftCols<3>() = -keyframe_from_frame_rotation / prior.sigma;
+  }
+  return (centre - prior.centre) / prior.sigma;
+}
+
 TrackingResult DirectTracker::Track(const Keyframe& keyframe, const ImagePyramid& frame,
                                     const SE3d& frame_from_keyframe_guess,
                                     const AffineBrightness& brightness_guess,
-                                    bool skip_sparse_levels) {
+                                    bool skip_sparse_levels, const CenterPrior& prior) {
   const auto start = std::chrono::steady_clock::now();
   TrackingResult result;
   result.frame_from_keyframe = frame_from_keyframe_guess;
@@ -532,10 +544,27 @@ TrackingResult DirectTracker::Track(const Keyframe& keyframe, const ImagePyramid
       return fail("level " + std::to_string(l) + ": only " + std::to_string(evaluation.num_inside) +
                   " points project into the frame");
     }
+    // The prior enters as weight * n times its squared residual, n the
+    // points inside, so that it compares with the mean cost E.
+    const bool use_prior = prior.weight > 0.0;
+    auto total_cost = [&](const Evaluation& e, const SE3d& pose) {
+      double cost = e.MeanCost();
+      if (use_prior) cost += prior.weight * CenterPriorResidual(prior, pose).squaredNorm();
+      return cost;
+    };
+    auto normal_equations = [&](Eigen::MatrixXd* h, Eigen::VectorXd* g) {
+      NormalEquations(evaluation, num_params, h, g);
+      if (!use_prior) return;
+      Eigen::Matrix<double, 3, 6> jacobian;
+      const Eigen::Vector3d r = CenterPriorResidual(prior, frame_from_keyframe, &jacobian);
+      const double scale = prior.weight * evaluation.num_inside;
+      h->topLeftCorner<6, 6>() += scale * jacobian.transpose() * jacobian;
+      g->head<6>() += scale * jacobian.transpose() * r;
+    };
     double lambda = options_.lambda_initial;
     Eigen::MatrixXd h;
     Eigen::VectorXd g;
-    NormalEquations(evaluation, num_params, &h, &g);
+    normal_equations(&h, &g);
     for (int iteration = 0; iteration < options_.max_iterations_per_level; ++iteration) {
       Eigen::Matrix<double, kMaxParams, 1> step;
       ++info.iterations;
@@ -551,8 +580,8 @@ TrackingResult DirectTracker::Track(const Keyframe& keyframe, const ImagePyramid
         trial_brightness.b += step[7];
       }
       Evaluate(context, trial_pose, trial_brightness, &trial);
-      const double cost = evaluation.MeanCost();
-      const double trial_cost = trial.MeanCost();
+      const double cost = total_cost(evaluation, frame_from_keyframe);
+      const double trial_cost = total_cost(trial, trial_pose);
       if (trial.num_inside >= options_.min_points_per_level && trial_cost < cost) {
         frame_from_keyframe = trial_pose;
         brightness = trial_brightness;
@@ -562,7 +591,7 @@ TrackingResult DirectTracker::Track(const Keyframe& keyframe, const ImagePyramid
             step.head<6>().norm() < options_.min_step_norm) {
           break;
         }
-        NormalEquations(evaluation, num_params, &h, &g);
+        normal_equations(&h, &g);
       } else {
         // A rejected step that raises the cost by less than the convergence
         // threshold means the minimum is reached to within what the linearised

@@ -163,6 +163,30 @@ bool ComputePhotometricResidual(const ImageLevel& frame_level,
                                 Eigen::Matrix<double, 1, 6>* d_residual_d_xi = nullptr,
                                 double* d_residual_d_inverse_depth = nullptr);
 
+// A Gaussian prior on where the camera is: its centre c = -R^T t in the
+// keyframe's frame (the keyframe's unit), predicted by the caller from the
+// walk so far (the head turns, the body keeps walking the same way at the same
+// pace). It matters only where the photometric cost has a valley: a head
+// turned towards a wall while walking on sees a sideways translation, which a
+// yaw explains as well while the wall's depth is not yet known; tracking
+// without it settles on the yaw and the depth estimated from those poses
+// keeps it (docs/egomotion.md, "Motion prior").
+//
+// The cost becomes E + weight * |c - centre|^2 / sigma^2, E the mean robust
+// photometric cost: weight is the rise of E in grey levels^2 that one sigma
+// of disagreement is worth.
+struct CenterPrior {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // Predicted c [keyframe units].
+  double sigma = 1.0;                                // [keyframe units], > 0.
+  double weight = 0.0;                               // [grey levels^2]; 0: no prior.
+};
+
+// The prior's residual (c - centre) / sigma of a pose and its derivative with
+// respect to the left increment (rho, omega) of frame_from_keyframe (the
+// tracker's update Exp(delta) * T), d/d(rho, omega) = [-R^T, 0] / sigma.
+Eigen::Vector3d CenterPriorResidual(const CenterPrior& prior, const SE3d& frame_from_keyframe,
+                                    Eigen::Matrix<double, 3, 6>* d_residual_d_xi = nullptr);
+
 // Tracks frames against one keyframe at a time. Holds the keyframe's point
 // sets per level, so one tracker serves one thread; the frontend calls
 // SetKeyframe whenever the keyframe's depth map changed.
@@ -190,7 +214,7 @@ class DirectTracker {
   TrackingResult Track(const Keyframe& keyframe, const ImagePyramid& frame,
                        const SE3d& frame_from_keyframe_guess,
                        const AffineBrightness& brightness_guess = {},
-                       bool skip_sparse_levels = false);
+                       bool skip_sparse_levels = false, const CenterPrior& prior = {});
 
   // One Gauss-Newton step on the translation (and the affine brightness) at
   // pyramid `level`, the rotation held fixed: the paper's re-initialisation

@@ -343,6 +343,64 @@ TEST_F(TrackerTest, RecoversKnownMotion) {
   }
 }
 
+TEST(CenterPrior, JacobianMatchesNumericDifferences) {
+  CenterPrior prior;
+  prior.centre = Eigen::Vector3d(0.1, -0.2, 0.3);
+  prior.sigma = 0.05;
+  const SE3d poses[] = {
+      SE3d(), SE3d(SO3d::Exp(Eigen::Vector3d(0.1, -0.3, 0.2)), Eigen::Vector3d(0.4, 0.1, -0.2)),
+      SE3d(SO3d::Exp(Eigen::Vector3d(-1.2, 0.5, 0.7)), Eigen::Vector3d(-0.3, 0.8, 1.5))};
+  for (const SE3d& pose : poses) {
+    Eigen::Matrix<double, 3, 6> analytic;
+    const Eigen::Vector3d residual = CenterPriorResidual(prior, pose, &analytic);
+    const Eigen::Vector3d centre = -(pose.rotation().inverse() * pose.translation());
+    EXPECT_LE((residual - (centre - prior.centre) / prior.sigma).norm(), 1e-12);
+    constexpr double kStep = 1e-6;
+    Eigen::Matrix<double, 3, 6> numeric;
+    for (int k = 0; k < 6; ++k) {
+      SE3d::Tangent delta = SE3d::Tangent::Zero();
+      delta[k] = kStep;
+      numeric.col(k) = (CenterPriorResidual(prior, SE3d::Exp(delta) * pose) -
+                        CenterPriorResidual(prior, SE3d::Exp(-delta) * pose)) /
+                       (2.0 * kStep);
+    }
+    EXPECT_LE((numeric - analytic).norm(), 1e-6 * analytic.norm()) << "analytic\n"
+                                                                   << analytic << "\nnumeric\n"
+                                                                   << numeric;
+  }
+}
+
+// A prior at the true camera centre leaves the known motion as accurate as
+// without it; a strong one far off pulls the centre towards itself.
+TEST_F(TrackerTest, MotionPriorWeighsAgainstThePhotometricCost) {
+  const Keyframe keyframe = MakeKeyframe(*keyframe_render_, 6.0);
+  DirectTracker tracker{TrackerOptions()};
+  const SE3d world_from_frame = TestMotions().back();
+  const Render frame_render = RenderBox(*texture_, world_from_frame);
+  const ImagePyramid frame(frame_render.intensity, TestCamera());
+  const SE3d truth = world_from_frame.inverse();
+  const Eigen::Vector3d true_centre = world_from_frame.translation();
+
+  CenterPrior at_truth;
+  at_truth.centre = true_centre;
+  at_truth.sigma = 0.01;
+  at_truth.weight = 4.0;
+  const TrackingResult held = tracker.Track(keyframe, frame, SE3d(), {}, false, at_truth);
+  ASSERT_TRUE(held.ok) << held.BriefReport();
+  const PoseError error = ErrorOf(held.frame_from_keyframe, truth);
+  EXPECT_LT(error.translation_m, 1e-3);
+  EXPECT_LT(error.rotation_deg, 0.05);
+
+  CenterPrior off = at_truth;
+  off.centre = true_centre + Eigen::Vector3d(0.05, 0.0, 0.0);
+  off.weight = 1e4;
+  const TrackingResult pulled = tracker.Track(keyframe, frame, SE3d(), {}, false, off);
+  const Eigen::Vector3d centre = pulled.frame_from_keyframe.inverse().translation();
+  EXPECT_LT((centre - off.centre).norm(), 0.01) << centre.transpose();
+  const TrackingResult free_result = tracker.Track(keyframe, frame, SE3d());
+  EXPECT_LT((free_result.frame_from_keyframe.inverse().translation() - true_centre).norm(), 1e-3);
+}
+
 TEST_F(TrackerTest, RefineTranslationKeepsRotationAndReducesTranslationError) {
   const Keyframe keyframe = MakeKeyframe(*keyframe_render_, 6.0);
   DirectTracker tracker{TrackerOptions()};
