@@ -99,7 +99,8 @@ bool EgomotionOptions::Check(std::string* why) const {
     return false;
   }
   if (!(motion_prior_weight >= 0.0) || !(motion_prior_sigma_fraction >= 0.0) ||
-      !(motion_prior_sigma_min > 0.0)) {
+      !(motion_prior_sigma_min > 0.0) ||
+      !(motion_prior_min_angle_deg >= 0.0 && motion_prior_min_angle_deg <= 180.0)) {
     *why = "motion prior: weight and sigma fraction >= 0, minimum sigma > 0";
     return false;
   }
@@ -488,6 +489,12 @@ class EgomotionEstimator::Impl {
     const Eigen::Vector3d last_centre =
         -keyframe_from_last * last_frame_from_keyframe_.translation();
     const Eigen::Vector3d velocity = -keyframe_from_last * last_motion_.translation();
+    // Only while the camera moves sideways to its view (the head turned away
+    // from the walking direction), where a yaw and the step explain each
+    // other; walking forward, the prior would only hold a drift.
+    const Eigen::Vector3d step_in_camera = -last_motion_.translation();
+    const double forward = step_in_camera.z() / std::max(step_in_camera.norm(), 1e-12);
+    if (forward > std::cos(options_.motion_prior_min_angle_deg * M_PI / 180.0)) return prior;
     prior.centre = last_centre + velocity;
     prior.sigma =
         options_.motion_prior_sigma_fraction * velocity.norm() + options_.motion_prior_sigma_min;

@@ -60,12 +60,13 @@ struct EgomotionOptions {
   // the walk so far leads, the velocity constant in the keyframe's frame (not
   // the camera's: a head turn does not change where the body walks), with
   // sigma = fraction * |velocity| + minimum. Used only after two tracked
-  // frames in a row; weight 0 turns it off. Off by default (`--motion-prior
-  // 4` turns it on): at weight 4 it keeps the sideways walk of corridor_walk
-  // seed 3 after a 70-degree head turn (rotation RMS 23 -> 9 deg with the
-  // rotation check) but holds corridor_walk seed 1 in a pitch drift (6 -> 63
-  // deg); docs/egomotion.md, "Motion prior".
+  // frames in a row, and only while the last step is at least
+  // motion_prior_min_angle_deg from the optical axis (the head turned away
+  // from the walking direction, where a yaw and the sideways step explain
+  // each other). Off by default (weight 0; `--motion-prior 4` turns it on):
+  // it helps some videos and hurts others (docs/egomotion.md, "Motion prior").
   double motion_prior_weight = 0.0;          // [grey levels^2] per sigma^2.
+  double motion_prior_min_angle_deg = 45.0;  // [deg]
   double motion_prior_sigma_fraction = 0.5;  // [1]
   double motion_prior_sigma_min = 0.01;      // [keyframe units]
 
