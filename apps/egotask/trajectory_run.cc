@@ -100,7 +100,7 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
   app.add_option("--motion-prior", options->engine.motion_prior_weight,
                  "Weight of the walking-motion prior on each frame's camera centre [grey "
                  "levels^2 per sigma^2]; 0 turns it off")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
   app.add_flag("--rotation-check,!--no-rotation-check", options->engine.check_keyframe_rotations,
                "Check each new keyframe's tracked rotation against the depth-free 2D rotation "
