@@ -854,13 +854,6 @@ class EgomotionEstimator::Impl {
                                         options_.loop.direct_loop_sigma_deg};
   }
 
-  // New rotations of keyframes from rotation averaging; positions stay.
-  // The rotation check of a new keyframe (EgomotionOptions::rotation_check):
-  // against the keyframe rotation_check_span keyframes back (drift that
-  // stays under the threshold between neighbours adds up over a few), or the
-  // parent when that pair has no 2D rotation. When CheckRotation says so,
-  // the new keyframe's world rotation becomes the old one's composed with
-  // the 2D rotation; its position stays.
   // The frames after keyframe frame `from` and before the new keyframe at
   // frame `to` turn by a growing part of the new keyframe's correction
   // (world-frame rotation), so that the trajectory does not jump at it.
@@ -875,6 +868,11 @@ class EgomotionEstimator::Impl {
     }
   }
 
+  // The rotation check of a new keyframe (EgomotionOptions::rotation_check):
+  // against the keyframe rotation_check_span keyframes back (the parent by
+  // default), or the last one when that pair has no 2D rotation. When
+  // CheckRotation says so, the new keyframe's world rotation becomes the old
+  // one's composed with the 2D rotation; its position stays.
   void CheckKeyframeRotation(const cv::Mat& working, int id, int64_t frame_index,
                              Sim3d* world_from_new) {
     if (!options_.check_keyframe_rotations) return;
@@ -916,6 +914,7 @@ class EgomotionEstimator::Impl {
     summary_.time_s["rotation_check"] += SecondsSince(start);
   }
 
+  // New rotations of keyframes from rotation averaging; positions stay.
   void ApplyCorrection(const LocalLoopCloser::Correction& correction) {
     for (const auto& [id, rotation] : correction.world_from_keyframe) {
       const auto found = keyframe_poses_.find(id);
