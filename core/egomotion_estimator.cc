@@ -108,6 +108,17 @@ bool EgomotionOptions::Check(std::string* why) const {
     if (rotation_check_span < 1) *why = "rotation_check_span must be at least 1";
     return false;
   }
+  if (ground_scale &&
+      (!ground.Check(why) || !(ground_scale_gain > 0.0 && ground_scale_gain <= 1.0) ||
+       ground_reference_keyframes < 1 || !(ground_max_log_ratio > 0.0) ||
+       ground_confirm_keyframes < 1)) {
+    if (why->empty() || why->rfind("ground", 0) != 0) {
+      *why =
+          "ground scale: gain in (0, 1], reference and confirm keyframes >= 1, a positive log "
+          "ratio";
+    }
+    return false;
+  }
   if (max_lost_frames < 1 || !(max_rotation_hypothesis_deg >= 0.0)) {
     *why = "max_lost_frames must be at least 1";
     return false;
@@ -120,8 +131,8 @@ std::string EgomotionSummary::BriefReport() const {
   out << frames << " frames: " << tracked << " tracked, " << interpolated << " interpolated, "
       << lost << " lost; " << keyframes << " keyframes, " << relocalisations << " relocalisations, "
       << loops << " loops, " << rotation_corrections << " rotation corrections, "
-      << rotation_checks_applied << " keyframe rotations from 2D, " << breaks << " breaks ("
-      << initialization << " start)";
+      << rotation_checks_applied << " keyframe rotations from 2D, " << ground_scale_updates
+      << " scales from the floor, " << breaks << " breaks (" << initialization << " start)";
   return out.str();
 }
 
@@ -773,6 +784,7 @@ class EgomotionEstimator::Impl {
 
     Sim3d world_from_new = active_.world_from_keyframe * Sim3d(frame_from_keyframe.inverse());
     CheckKeyframeRotation(working, keyframe->id, index, &world_from_new);
+    world_from_new.set_scale(world_from_new.scale() * GroundScaleFactor());
     // Mean inverse depth back to 1: depths scale by `mean`, so the keyframe's
     // unit is 1/mean of the old one in world terms.
     const double mean = keyframe->depth.MeanInverseDepth();
@@ -866,6 +878,50 @@ class EgomotionEstimator::Impl {
       it->world_from_cam = SE3d(SO3d::Exp(alpha * log) * it->world_from_cam.rotation(),
                                 it->world_from_cam.translation());
     }
+  }
+
+  // The factor for the next keyframe's scale from the floor of the active
+  // keyframe, whose depth has seen all its frames (EgomotionOptions::
+  // ground_scale); 1 when there is no floor or while the reference forms.
+  double GroundScaleFactor() {
+    const Sim3d& world_from_keyframe = active_.world_from_keyframe;
+    const Eigen::Vector3d down_in_world =
+        world_from_keyframe.rotation().matrix() * Eigen::Vector3d::UnitY();
+    down_sum_ += down_in_world;
+    if (!options_.ground_scale) return 1.0;
+    const Clock::time_point start = Clock::now();
+    const Eigen::Vector3d down_in_cam =
+        world_from_keyframe.rotation().matrix().transpose() * down_sum_;
+    const std::optional<GroundPlane> plane =
+        FitGroundPlane(active_.keyframe->depth, working_camera(), down_in_cam, options_.ground,
+                       options_.seed + static_cast<uint64_t>(active_.keyframe->id));
+    double factor = 1.0;
+    if (plane) {
+      const double height = plane->height * world_from_keyframe.scale();
+      if (static_cast<int>(reference_heights_.size()) < options_.ground_reference_keyframes) {
+        reference_heights_.push_back(height);
+        if (static_cast<int>(reference_heights_.size()) == options_.ground_reference_keyframes) {
+          std::vector<double> sorted = reference_heights_;
+          std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+          reference_height_ = sorted[sorted.size() / 2];
+        }
+      } else {
+        // A floor far off is taken (clamped) only when the next ones agree:
+        // then the scale, not the floor, is what changed.
+        const double log_ratio = std::log(reference_height_ / height);
+        const double limit = options_.ground_max_log_ratio;
+        ground_off_run_ = std::abs(log_ratio) <= limit ? 0 : ground_off_run_ + 1;
+        if (ground_off_run_ == 0 || ground_off_run_ >= options_.ground_confirm_keyframes) {
+          factor = std::exp(options_.ground_scale_gain * std::clamp(log_ratio, -limit, limit));
+          ++summary_.ground_scale_updates;
+        }
+        EGO_LOG(kDebug) << "floor of keyframe " << active_.keyframe->id << ": height " << height
+                        << " (reference " << reference_height_ << "), " << plane->inliers << " of "
+                        << plane->candidates << " points, scale factor " << factor;
+      }
+    }
+    summary_.time_s["ground_scale"] += SecondsSince(start);
+    return factor;
   }
 
   // The rotation check of a new keyframe (EgomotionOptions::rotation_check):
@@ -1038,6 +1094,12 @@ class EgomotionEstimator::Impl {
   int segment_ = 0;
   SE3d last_frame_from_keyframe_;
   SE3d last_motion_;  // cam_k from cam_k-1, in the keyframe's unit.
+  // Ground scale: the sum of the keyframes' down axes in the world (gravity),
+  // the first floor heights and their median [world units].
+  Eigen::Vector3d down_sum_ = Eigen::Vector3d::Zero();
+  std::vector<double> reference_heights_;
+  double reference_height_ = 0.0;
+  int ground_off_run_ = 0;  // Floors in a row more than ground_max_log_ratio off.
   // The last rotation_check_span keyframes with their ORB features, oldest first.
   struct CheckedKeyframe {
     int id;

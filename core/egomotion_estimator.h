@@ -14,6 +14,7 @@
 #include "core/geometry/se3.h"
 #include "core/loop/local_loop_closer.h"
 #include "core/vo/depth_mapper.h"
+#include "core/vo/ground_plane.h"
 #include "core/vo/rotation_aligner.h"
 #include "core/vo/tracker.h"
 
@@ -83,6 +84,22 @@ struct EgomotionOptions {
   // the corrections jumps of up to 20 deg; 1 was better on our benchmark.
   int rotation_check_span = 1;
 
+  // Scale from the floor: a head-mounted camera stays at one height above
+  // the floor it walks on, so the height of the floor fitted to each
+  // keyframe's depth (FitGroundPlane, gravity from the mean of the keyframes'
+  // down axes) measures the scale drift. Its median over the first
+  // ground_reference_keyframes floors is the reference; then each floor
+  // pulls the next keyframe's scale towards it by ground_scale_gain (in
+  // log). A floor more than ground_max_log_ratio off (a step, a table
+  // mistaken for the floor) is ignored unless ground_confirm_keyframes in a
+  // row are: then the scale has jumped (a restart of the depth in a turn),
+  // and it is pulled back by at most ground_max_log_ratio a keyframe.
+  bool ground_scale = true;
+  GroundPlaneOptions ground;
+  double ground_scale_gain = 0.3;      // [1]
+  int ground_reference_keyframes = 5;  // [keyframes]
+  double ground_max_log_ratio = 0.3;   // [1]
+  int ground_confirm_keyframes = 3;    // [keyframes]
   // Keyframes.
   int keyframe_interval = 10;       // Frames between keyframes, at most [frames].
   double keyframe_distance = 0.12;  // Or when |t| * mean inverse depth exceeds this [1].
@@ -151,6 +168,7 @@ struct EgomotionSummary {
   int rotation_corrections = 0;          // Rotation averaging results applied.
   int reinitializations = 0;             // Translations re-estimated after a correction.
   int rotation_checks_applied = 0;       // Keyframe rotations replaced by the 2D rotation.
+  int ground_scale_updates = 0;          // Keyframe scales pulled towards the floor height.
   double max_correction_deg = 0.0;       // Largest rotation change of a keyframe [deg].
   std::string initialization;            // "two-view" or "random" (of the first segment).
   std::map<std::string, double> time_s;  // Wall time per stage.

@@ -105,6 +105,9 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
   app.add_flag("--rotation-check,!--no-rotation-check", options->engine.check_keyframe_rotations,
                "Check each new keyframe's tracked rotation against the depth-free 2D rotation "
                "from its parent and take the 2D one when they disagree (default on)");
+  app.add_flag("--ground-scale,!--no-ground-scale", options->engine.ground_scale,
+               "Hold the scale by the camera's height above the floor fitted to each keyframe's "
+               "depth (a head-mounted camera; default on)");
   // Ablations of the paper's contribution (section 4).
   app.add_flag("--loop-closure,!--no-loop-closure", options->engine.loop.detect_loops,
                "Close short local loops and correct rotations by rotation averaging (off by "

@@ -4,6 +4,7 @@ egotask_add_library(ego_vo
     tracker.cc
     depth_mapper.cc
     rotation_aligner.cc
+    ground_plane.cc
   PUBLIC_DEPS
     ego_base
     ego_geometry
@@ -14,3 +15,4 @@ egotask_add_library(ego_vo
 egotask_add_test(tracker_test SRCS tracker_test.cc DEPS ego_vo)
 egotask_add_test(depth_mapper_test SRCS depth_mapper_test.cc DEPS ego_vo)
 egotask_add_test(rotation_aligner_test SRCS rotation_aligner_test.cc DEPS ego_vo)
+egotask_add_test(ground_plane_test SRCS ground_plane_test.cc DEPS ego_vo)

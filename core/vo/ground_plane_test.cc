@@ -1,0 +1,94 @@
+#include "core/vo/ground_plane.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace ego {
+namespace {
+
+constexpr int kWidth = 160;
+constexpr int kHeight = 120;
+
+PinholeCamera Camera() { return PinholeCamera(kWidth, kHeight, 100.0, 100.0, 79.5, 59.5); }
+
+// Writes the depth of the plane n^T X = h at every pixel whose ray meets it
+// in front of the camera, nearer than what the map holds already.
+void AddPlane(const PinholeCamera& camera, const Eigen::Vector3d& normal, double height,
+              int x_begin, int x_end, int y_begin, int y_end, DepthMap* depth) {
+  for (int y = y_begin; y < y_end; ++y) {
+    for (int x = x_begin; x < x_end; ++x) {
+      const Eigen::Vector3d ray((x - camera.cx()) / camera.fx(), (y - camera.cy()) / camera.fy(),
+                                1.0);
+      const double along = normal.dot(ray);
+      if (along <= 1e-6) continue;
+      const double inverse_depth = along / height;  // z = h / n^T ray.
+      DepthHypothesis& h = depth->at(x, y);
+      if (h.valid && h.inverse_depth_smoothed >= inverse_depth) continue;
+      h.valid = true;
+      h.inverse_depth = h.inverse_depth_smoothed = static_cast<float>(inverse_depth);
+      h.variance = h.variance_smoothed = static_cast<float>(std::pow(0.02 * inverse_depth, 2));
+    }
+  }
+}
+
+Eigen::Vector3d Tilted(double pitch_deg) {
+  const double a = pitch_deg * M_PI / 180.0;
+  // The camera pitched down by a: gravity (world down) seen in the camera.
+  return Eigen::Vector3d(0.0, std::cos(a), std::sin(a));
+}
+
+TEST(GroundPlane, FindsTheFloorOfAPitchedCamera) {
+  const PinholeCamera camera = Camera();
+  const Eigen::Vector3d down = Tilted(20.0);
+  DepthMap depth(kWidth, kHeight);
+  AddPlane(camera, down, 1.6, 0, kWidth, 0, kHeight, &depth);
+  const std::optional<GroundPlane> plane =
+      FitGroundPlane(depth, camera, down, GroundPlaneOptions(), 1);
+  ASSERT_TRUE(plane.has_value());
+  EXPECT_NEAR(plane->height, 1.6, 1e-6);
+  EXPECT_GT(plane->normal_in_cam.dot(down), std::cos(1e-4));
+}
+
+TEST(GroundPlane, PrefersTheFloorToAWallAndATableAboveIt) {
+  const PinholeCamera camera = Camera();
+  const Eigen::Vector3d down = Tilted(10.0);
+  DepthMap depth(kWidth, kHeight);
+  AddPlane(camera, down, 1.5, 0, kWidth, 0, kHeight, &depth);
+  // A table top 0.7 below the camera over the middle of the lower half, and a
+  // wall to the right (its normal across gravity).
+  AddPlane(camera, down, 0.7, 50, 110, 80, kHeight, &depth);
+  AddPlane(camera, Eigen::Vector3d(1.0, 0.0, 0.0), 0.8, 120, kWidth, 0, kHeight, &depth);
+  // Gravity as the estimator knows it: a few degrees off.
+  const Eigen::Vector3d down_guess = Tilted(14.0);
+  const std::optional<GroundPlane> plane =
+      FitGroundPlane(depth, camera, down_guess, GroundPlaneOptions(), 7);
+  ASSERT_TRUE(plane.has_value());
+  EXPECT_NEAR(plane->height, 1.5, 1e-3);
+  EXPECT_GT(plane->normal_in_cam.dot(down), std::cos(0.1 * M_PI / 180.0));
+}
+
+TEST(GroundPlane, NothingWithoutAFloor) {
+  const PinholeCamera camera = Camera();
+  DepthMap depth(kWidth, kHeight);
+  // Only a wall ahead.
+  AddPlane(camera, Eigen::Vector3d(0.0, 0.0, 1.0), 3.0, 0, kWidth, 0, kHeight, &depth);
+  EXPECT_FALSE(FitGroundPlane(depth, camera, Tilted(0.0), GroundPlaneOptions(), 1).has_value());
+  // A floor too uncertain to use.
+  DepthMap noisy(kWidth, kHeight);
+  AddPlane(camera, Tilted(0.0), 1.6, 0, kWidth, 0, kHeight, &noisy);
+  for (DepthHypothesis& h : noisy.pixels()) h.variance_smoothed *= 400.0f;
+  EXPECT_FALSE(FitGroundPlane(noisy, camera, Tilted(0.0), GroundPlaneOptions(), 1).has_value());
+}
+
+TEST(GroundPlane, OptionsAreChecked) {
+  GroundPlaneOptions options;
+  std::string why;
+  EXPECT_TRUE(options.Check(&why));
+  options.max_normal_angle_deg = 95.0;
+  EXPECT_FALSE(options.Check(&why));
+  EXPECT_NE(why.find("max_normal_angle_deg"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ego
