@@ -106,7 +106,12 @@ void ExpectAccurate(const RunResult& run) {
 }
 
 TEST(EgomotionTest, StreetWalkIsTrackedWithoutBreaks) {
-  ExpectAccurate(RunScenario("street_walk", 240, 1, /*blur=*/false));
+  const RunResult run = RunScenario("street_walk", 240, 1, /*blur=*/false);
+  ExpectAccurate(run);
+  // The floor is found and holds the scale (EgomotionOptions::ground_scale):
+  // after the five reference keyframes, most of the others.
+  EXPECT_GE(run.summary.ground_scale_updates, (run.summary.keyframes - 5) / 2)
+      << run.summary.BriefReport();
 }
 
 TEST(EgomotionTest, StreetWalkWithBlurIsTrackedWithoutBreaks) {
@@ -114,7 +119,10 @@ TEST(EgomotionTest, StreetWalkWithBlurIsTrackedWithoutBreaks) {
 }
 
 TEST(EgomotionTest, CorridorWalkIsTrackedWithoutBreaks) {
-  ExpectAccurate(RunScenario("corridor_walk", 180, 2, /*blur=*/false));
+  const RunResult run = RunScenario("corridor_walk", 180, 2, /*blur=*/false);
+  ExpectAccurate(run);
+  EXPECT_GE(run.summary.ground_scale_updates, (run.summary.keyframes - 5) / 2)
+      << run.summary.BriefReport();
 }
 
 // A few frames with nothing in them in mid-walk are lost, then found again
