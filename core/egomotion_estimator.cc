@@ -104,8 +104,12 @@ bool EgomotionOptions::Check(std::string* why) const {
     *why = "motion prior: weight and sigma fraction >= 0, minimum sigma > 0";
     return false;
   }
-  if (check_keyframe_rotations && (rotation_check_span < 1 || !rotation_check.Check(why))) {
+  if (check_keyframe_rotations &&
+      (rotation_check_span < 1 || !(rotation_check_prior_veto_deg >= 0.0) ||
+       !rotation_check.Check(why))) {
     if (rotation_check_span < 1) *why = "rotation_check_span must be at least 1";
+    if (!(rotation_check_prior_veto_deg >= 0.0))
+      *why = "rotation_check_prior_veto_deg must be >= 0";
     return false;
   }
   if (ground_scale &&
@@ -131,8 +135,9 @@ std::string EgomotionSummary::BriefReport() const {
   out << frames << " frames: " << tracked << " tracked, " << interpolated << " interpolated, "
       << lost << " lost; " << keyframes << " keyframes, " << relocalisations << " relocalisations, "
       << loops << " loops, " << rotation_corrections << " rotation corrections, "
-      << rotation_checks_applied << " keyframe rotations from 2D, " << ground_scale_updates
-      << " scales from the floor, " << breaks << " breaks (" << initialization << " start)";
+      << rotation_checks_applied << " keyframe rotations from 2D (" << rotation_checks_vetoed
+      << " vetoed), " << ground_scale_updates << " scales from the floor, " << breaks << " breaks ("
+      << initialization << " start)";
   return out.str();
 }
 
@@ -529,6 +534,14 @@ class EgomotionEstimator::Impl {
     // rotation_prior_check_deg, tracking from the prior is tried as well and
     // the lower residual wins.
     const std::optional<SE3d> prior_motion = RotationPrior(*pyramid);
+    // The rotation priors since the active keyframe, composed, for the
+    // rotation check's veto; broken by a frame without one.
+    if (prior_motion && index == prior_chain_last_ + 1) {
+      prior_chain_ = prior_motion->rotation() * prior_chain_;
+      prior_chain_last_ = index;
+    } else {
+      prior_chain_last_ = -2;
+    }
     previous_pyramid_ = pyramid;
     if (prior_motion) {
       EGO_LOG(kDebug) << "frame " << index << ": rotation prior ["
@@ -935,17 +948,74 @@ class EgomotionEstimator::Impl {
     const Clock::time_point start = Clock::now();
     auto features = std::make_shared<const PairwiseFeatures>(
         ExtractPairwiseFeatures(working, options_.rotation_check.pairwise));
+    // The keyframe rotation_check_span back (else the oldest kept), then the
+    // parent. The deque keeps one more, the parent's parent, for the triangle.
+    const size_t kept = checked_keyframes_.size();
+    const size_t span = static_cast<size_t>(options_.rotation_check_span);
     std::vector<const CheckedKeyframe*> candidates;
-    if (!checked_keyframes_.empty()) candidates.push_back(&checked_keyframes_.front());
-    if (checked_keyframes_.size() > 1) candidates.push_back(&checked_keyframes_.back());
+    if (kept > 0) candidates.push_back(&checked_keyframes_[kept >= span ? kept - span : 0]);
+    if (kept > 1 && candidates.front() != &checked_keyframes_.back()) {
+      candidates.push_back(&checked_keyframes_.back());
+    }
+    std::optional<SO3d> two_d_from_parent;
     for (const CheckedKeyframe* old : candidates) {
       const auto pose = keyframe_poses_.find(old->id);
       if (pose == keyframe_poses_.end()) continue;
       const SO3d world_from_old = pose->second.rotation();
       const SO3d tracked = world_from_new->rotation().inverse() * world_from_old;
-      const RotationCheck check = CheckRotation(*old->features, *features, working_camera(),
-                                                tracked, options_.rotation_check);
+      RotationCheck check = CheckRotation(*old->features, *features, working_camera(), tracked,
+                                          options_.rotation_check);
       if (!check.measured) continue;
+      // The veto: the depth-free frame-to-frame priors composed over the
+      // same frames agree with the tracked rotation (two independent
+      // estimates against one), e.g. an essential matrix that traded
+      // rotation for translation on a floor-dominated pair.
+      bool vetoed = false;
+      if (check.replace && options_.rotation_check_prior_veto_deg > 0.0 &&
+          prior_chain_start_ == old->frame_index && prior_chain_last_ == frame_index) {
+        const double to_tracked = (prior_chain_ * tracked.inverse()).Log().norm() * 180.0 / M_PI;
+        const double to_2d =
+            (prior_chain_ * check.rotation.b_from_a.inverse()).Log().norm() * 180.0 / M_PI;
+        if (to_tracked <= options_.rotation_check_prior_veto_deg && to_2d > to_tracked) {
+          check.replace = false;
+          vetoed = true;
+          ++summary_.rotation_checks_vetoed;
+        }
+      }
+      if (old == &checked_keyframes_.back()) two_d_from_parent = check.rotation.b_from_a;
+      // The triangle: a 2D rotation from the parent that is right closes the
+      // triangle with the 2D rotations grandparent -> parent and grandparent
+      // -> new; a confident but wrong one (an essential matrix that traded
+      // rotation for translation) does not.
+      bool open_triangle = false;
+      if (check.replace && options_.rotation_check_triangle_deg > 0.0 &&
+          old == &checked_keyframes_.back() && kept >= 2 &&
+          checked_keyframes_[kept - 1].two_d_from_previous) {
+        const CheckedKeyframe& grandparent = checked_keyframes_[kept - 2];
+        const auto grandparent_pose = keyframe_poses_.find(grandparent.id);
+        if (grandparent_pose != keyframe_poses_.end()) {
+          const SO3d tracked_from_grandparent =
+              world_from_new->rotation().inverse() * grandparent_pose->second.rotation();
+          const RotationCheck long_check =
+              CheckRotation(*grandparent.features, *features, working_camera(),
+                            tracked_from_grandparent, options_.rotation_check);
+          // Over two keyframes the overlap is smaller: half the inliers will do.
+          if (long_check.measured &&
+              long_check.rotation.inliers >= options_.rotation_check.min_inliers / 2) {
+            const SO3d closed =
+                check.rotation.b_from_a * *checked_keyframes_[kept - 1].two_d_from_previous;
+            const double error_deg =
+                (long_check.rotation.b_from_a * closed.inverse()).Log().norm() * 180.0 / M_PI;
+            if (error_deg > options_.rotation_check_triangle_deg) {
+              check.replace = false;
+              open_triangle = true;
+              ++summary_.rotation_checks_vetoed;
+            }
+            EGO_LOG(kDebug) << "keyframe " << grandparent.id << " -> " << id
+                            << ": the 2D triangle closes to " << error_deg << " deg";
+          }
+        }
+      }
       EGO_LOG(kDebug) << "keyframe " << old->id << " -> " << id << ": 2D rotation "
                       << PairwiseModelName(check.rotation.model) << " " << check.rotation.inliers
                       << "/" << check.rotation.matches << " inliers, sigma "
@@ -953,7 +1023,9 @@ class EgomotionEstimator::Impl {
                       << " deg from the tracked one; 2D ["
                       << (check.rotation.b_from_a.Log() * (180.0 / M_PI)).transpose()
                       << "] tracked [" << (tracked.Log() * (180.0 / M_PI)).transpose() << "]"
-                      << (check.replace ? ", replaced" : "");
+                      << (check.replace ? ", replaced" : "")
+                      << (vetoed ? ", kept: the rotation priors agree with the tracked one" : "")
+                      << (open_triangle ? ", kept: the 2D triangle does not close" : "");
       if (check.replace) {
         const SO3d corrected = world_from_old * check.rotation.b_from_a.inverse();
         SpreadCorrection(old->frame_index, frame_index,
@@ -963,8 +1035,10 @@ class EgomotionEstimator::Impl {
       }
       break;
     }
-    checked_keyframes_.push_back({id, frame_index, std::move(features)});
-    while (static_cast<int>(checked_keyframes_.size()) > options_.rotation_check_span) {
+    prior_chain_ = SO3d();
+    prior_chain_start_ = prior_chain_last_ = frame_index;
+    checked_keyframes_.push_back({id, frame_index, std::move(features), two_d_from_parent});
+    while (static_cast<int>(checked_keyframes_.size()) > options_.rotation_check_span + 1) {
       checked_keyframes_.pop_front();
     }
     summary_.time_s["rotation_check"] += SecondsSince(start);
@@ -1105,8 +1179,14 @@ class EgomotionEstimator::Impl {
     int id;
     int64_t frame_index;
     std::shared_ptr<const PairwiseFeatures> features;
+    std::optional<SO3d> two_d_from_previous;  // The 2D rotation from the keyframe before.
   };
   std::deque<CheckedKeyframe> checked_keyframes_;
+  // The rotation priors composed from frame prior_chain_start_ (the last
+  // checked keyframe's) to prior_chain_last_ (-2: broken).
+  SO3d prior_chain_;
+  int64_t prior_chain_start_ = -2;
+  int64_t prior_chain_last_ = -2;
   int tracked_run_ = 0;  // Frames tracked in a row (last_motion_ measured from 2 of them).
   std::shared_ptr<const ImagePyramid> previous_pyramid_;  // Of the last frame tracked or lost.
   std::deque<ActiveKeyframe> recent_;                     // Newest first, for relocalisation.

@@ -83,6 +83,19 @@ struct EgomotionOptions {
   // 4 catches drift that stays under the threshold per keyframe but makes
   // the corrections jumps of up to 20 deg; 1 was better on our benchmark.
   int rotation_check_span = 1;
+  // No replacement when the rotation priors (RotationAligner, frame to
+  // frame) composed over the keyframe's frames are within this of the
+  // tracked rotation and farther from the 2D one: on sharp_turns seed 1 an
+  // essential matrix with 193 inliers and a sigma of 0.05 deg was 2.3 deg
+  // off where the tracked rotation and the priors were within 0.2 deg of the
+  // truth; in the drift that the check is for (corridor_walk seed 1) the
+  // priors are 1.5-3 deg from the tracked rotation. 0 turns the veto off [deg].
+  double rotation_check_prior_veto_deg = 0.5;
+  // And none when the 2D rotations parent -> new, grandparent -> parent and
+  // grandparent -> new (all well determined) do not compose to within this
+  // (a wrong essential matrix is rarely wrong the same way twice); 0 turns
+  // it off [deg].
+  double rotation_check_triangle_deg = 1.0;
 
   // Scale from the floor: a head-mounted camera stays at one height above
   // the floor it walks on, so the height of the floor fitted to each
@@ -168,6 +181,7 @@ struct EgomotionSummary {
   int rotation_corrections = 0;          // Rotation averaging results applied.
   int reinitializations = 0;             // Translations re-estimated after a correction.
   int rotation_checks_applied = 0;       // Keyframe rotations replaced by the 2D rotation.
+  int rotation_checks_vetoed = 0;        // Replacements the rotation priors vetoed.
   int ground_scale_updates = 0;          // Keyframe scales pulled towards the floor height.
   double max_correction_deg = 0.0;       // Largest rotation change of a keyframe [deg].
   std::string initialization;            // "two-view" or "random" (of the first segment).

@@ -117,6 +117,36 @@ TEST(EgomotionCliTest, StandingDroneHardlyMoves) {
   EXPECT_LT(nlohmann::json::parse(eval.out)["rotation_rmse_deg"].get<double>(), 1.0);
 }
 
+// sharp_turns seed 1 has a keyframe pair (frames 310 and 318, mostly floor,
+// 0.37 m apart) whose essential matrix is confident (193 inliers, sigma
+// 0.05 deg) and 2.3 deg wrong, and the tracked rotation right: taking the 2D
+// one raised the video's rotation error from 0.18 to 1.19 deg RMS. The
+// rotation check's vetoes (the rotation priors, the 2D triangle) must keep
+// the tracked one.
+TEST(EgomotionCliTest, RotationCheckKeepsARightTrackedRotation) {
+  TemporaryFolder folder;
+  const auto synth = RunEgotask(
+      "synth --scenario sharp_turns --seed 1 --frames 600 --no-blur "
+      "--quiet -o '" +
+      folder / "video" + "'");
+  ASSERT_EQ(synth.exit_code, 0) << synth.err;
+  const auto run = RunEgotask("egomotion '" + folder / "video/video.mp4" + "' -o '" +
+                              folder / "traj.txt" + "' --no-progress");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  // "... keyframe rotations from 2D (N vetoed) ..." in the summary line.
+  const size_t vetoed_at = run.err.find(" vetoed)");
+  ASSERT_NE(vetoed_at, std::string::npos) << run.err;
+  const size_t open_at = run.err.rfind('(', vetoed_at);
+  ASSERT_NE(open_at, std::string::npos) << run.err;
+  EXPECT_GE(std::stoi(run.err.substr(open_at + 1, vetoed_at - open_at - 1)), 1) << run.err;
+  const auto eval = RunEgotask("eval traj --gt '" + folder / "video/groundtruth.txt" + "' --est '" +
+                               folder / "traj.txt" + "' -o '" + folder / "eval.json" + "'");
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  const nlohmann::json result = ReadJson(folder / "eval.json");
+  EXPECT_LT(result["rotation_rmse_deg"].get<double>(), 0.4);
+  EXPECT_EQ(result["breaks"], 0);
+}
+
 TEST(EgomotionCliTest, BadInputGivesOneLineAndNoOutput) {
   TemporaryFolder folder;
   {
