@@ -963,13 +963,19 @@ class EgomotionEstimator::Impl {
       if (pose == keyframe_poses_.end()) continue;
       const SO3d world_from_old = pose->second.rotation();
       const SO3d tracked = world_from_new->rotation().inverse() * world_from_old;
+      const Eigen::Vector3d tracked_translation =
+          (world_from_new->inverse() * pose->second).translation();
       RotationCheck check = CheckRotation(*old->features, *features, working_camera(), tracked,
-                                          options_.rotation_check);
+                                          options_.rotation_check, &tracked_translation);
       if (!check.measured) continue;
       // The veto: the depth-free frame-to-frame priors composed over the
       // same frames agree with the tracked rotation (two independent
       // estimates against one), e.g. an essential matrix that traded
       // rotation for translation on a floor-dominated pair.
+      // CheckRotation's own veto: the tracked rotation explains the matches
+      // as well (it counted the inliers at it only for a replacement).
+      const bool not_contradicted = check.checked_inliers >= 0 && !check.replace;
+      if (not_contradicted) ++summary_.rotation_checks_vetoed;
       bool vetoed = false;
       if (check.replace && options_.rotation_check_prior_veto_deg > 0.0 &&
           prior_chain_start_ == old->frame_index && prior_chain_last_ == frame_index) {
@@ -1023,9 +1029,14 @@ class EgomotionEstimator::Impl {
                       << " deg from the tracked one; 2D ["
                       << (check.rotation.b_from_a.Log() * (180.0 / M_PI)).transpose()
                       << "] tracked [" << (tracked.Log() * (180.0 / M_PI)).transpose() << "]"
+                      << (check.checked_inliers >= 0
+                              ? " (" + std::to_string(check.checked_inliers) +
+                                    " inliers at the tracked rotation)"
+                              : std::string())
                       << (check.replace ? ", replaced" : "")
                       << (vetoed ? ", kept: the rotation priors agree with the tracked one" : "")
-                      << (open_triangle ? ", kept: the 2D triangle does not close" : "");
+                      << (open_triangle ? ", kept: the 2D triangle does not close" : "")
+                      << (not_contradicted ? ", kept: the matches do not contradict it" : "");
       if (check.replace) {
         const SO3d corrected = world_from_old * check.rotation.b_from_a.inverse();
         SpreadCorrection(old->frame_index, frame_index,

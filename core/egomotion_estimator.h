@@ -181,7 +181,7 @@ struct EgomotionSummary {
   int rotation_corrections = 0;          // Rotation averaging results applied.
   int reinitializations = 0;             // Translations re-estimated after a correction.
   int rotation_checks_applied = 0;       // Keyframe rotations replaced by the 2D rotation.
-  int rotation_checks_vetoed = 0;        // Replacements the rotation priors vetoed.
+  int rotation_checks_vetoed = 0;        // Replacements vetoed (matches, priors, triangle).
   int ground_scale_updates = 0;          // Keyframe scales pulled towards the floor height.
   double max_correction_deg = 0.0;       // Largest rotation change of a keyframe [deg].
   std::string initialization;            // "two-view" or "random" (of the first segment).

@@ -121,8 +121,8 @@ TEST(EgomotionCliTest, StandingDroneHardlyMoves) {
 // 0.37 m apart) whose essential matrix is confident (193 inliers, sigma
 // 0.05 deg) and 2.3 deg wrong, and the tracked rotation right: taking the 2D
 // one raised the video's rotation error from 0.18 to 1.19 deg RMS. The
-// rotation check's vetoes (the rotation priors, the 2D triangle) must keep
-// the tracked one.
+// rotation check's vetoes (the matches do not contradict the tracked
+// rotation; the rotation priors; the 2D triangle) must keep the tracked one.
 TEST(EgomotionCliTest, RotationCheckKeepsARightTrackedRotation) {
   TemporaryFolder folder;
   const auto synth = RunEgotask(

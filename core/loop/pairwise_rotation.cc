@@ -334,16 +334,61 @@ bool PairwiseRotationOptions::Check(std::string* why) const {
 }
 
 bool RotationCheckOptions::Check(std::string* why) const {
-  if (!(max_disagreement_deg > 0.0) || min_inliers < 5 || !(max_sigma_deg > 0.0)) {
-    *why = "rotation check: a positive disagreement, at least 5 inliers, a positive sigma";
+  if (!(max_disagreement_deg > 0.0) || min_inliers < 5 || !(max_sigma_deg > 0.0) ||
+      !(max_checked_inlier_ratio >= 0.0)) {
+    *why =
+        "rotation check: a positive disagreement, at least 5 inliers, a positive sigma, an "
+        "inlier ratio >= 0";
     return false;
   }
   return pairwise.Check(why);
 }
 
+namespace {
+
+// The essential inliers of the matches with the rotation held at `b_from_a`
+// and the translation direction fitted (Gauss-Newton on the Sampson
+// distances of the inliers, re-selected), from the best of a few starts.
+int InliersAtRotation(const std::vector<Match>& matches, const PinholeCamera& camera,
+                      const SO3d& b_from_a, const std::vector<Eigen::Vector3d>& starts,
+                      const PairwiseRotationOptions& options) {
+  const double threshold = options.ransac_threshold_px / MeanFocal(camera);
+  int best = 0;
+  for (const Eigen::Vector3d& start : starts) {
+    Eigen::Vector3d translation = start.normalized();
+    for (int round = 0; round < 3; ++round) {
+      const std::vector<int> inliers = EssentialInliers(matches, b_from_a, translation, threshold);
+      if (inliers.size() < 6) break;
+      for (int it = 0; it < options.refine_iterations; ++it) {
+        const Eigen::Matrix<double, 3, 2> basis = TangentBasis(translation);
+        Eigen::Matrix2d jtj = Eigen::Matrix2d::Zero();
+        Eigen::Vector2d jtr = Eigen::Vector2d::Zero();
+        for (int m : inliers) {
+          Eigen::Matrix<double, 1, 5> j;
+          const double r = internal::SampsonResidual(matches[m].x_a, matches[m].x_b, b_from_a,
+                                                     translation, basis, &j);
+          jtj += j.tail<2>().transpose() * j.tail<2>();
+          jtr += j.tail<2>().transpose() * r;
+        }
+        jtj.diagonal().array() += 1e-12;
+        const Eigen::Vector2d step = -jtj.ldlt().solve(jtr);
+        if (!step.allFinite()) break;
+        translation = (translation + basis * step).normalized();
+        if (step.norm() < 1e-10) break;
+      }
+    }
+    best = std::max(
+        best, static_cast<int>(EssentialInliers(matches, b_from_a, translation, threshold).size()));
+  }
+  return best;
+}
+
+}  // namespace
+
 RotationCheck CheckRotation(const PairwiseFeatures& a, const PairwiseFeatures& b,
                             const PinholeCamera& camera, const SO3d& b_from_a,
-                            const RotationCheckOptions& options) {
+                            const RotationCheckOptions& options,
+                            const Eigen::Vector3d* translation_hint) {
   RotationCheck check;
   const StatusOr<PairwiseRotation> measured =
       EstimatePairwiseRotation(a, b, camera, options.pairwise);
@@ -354,6 +399,25 @@ RotationCheck CheckRotation(const PairwiseFeatures& a, const PairwiseFeatures& b
   check.replace = check.disagreement_deg > options.max_disagreement_deg &&
                   measured->inliers >= options.min_inliers &&
                   measured->sigma_deg <= options.max_sigma_deg;
+  if (check.replace && measured->model == PairwiseRotation::Model::kEssential &&
+      options.max_checked_inlier_ratio > 0.0) {
+    // Do the matches contradict the checked rotation, or does it explain
+    // them as well with another translation (the rotation-translation
+    // ambiguity of a narrow view)?
+    std::vector<Eigen::Vector3d> starts = {measured->translation_direction};
+    if (translation_hint != nullptr && translation_hint->norm() > 0.0) {
+      starts.push_back(*translation_hint);
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      starts.push_back(Eigen::Vector3d::Unit(axis));
+      starts.push_back(-Eigen::Vector3d::Unit(axis));
+    }
+    const std::vector<Match> matches = MatchFeatures(a, b, camera, options.pairwise);
+    check.checked_inliers = InliersAtRotation(matches, camera, b_from_a, starts, options.pairwise);
+    if (check.checked_inliers >= options.max_checked_inlier_ratio * measured->inliers) {
+      check.replace = false;
+    }
+  }
   return check;
 }
 

@@ -131,6 +131,12 @@ struct RotationCheckOptions {
   double max_disagreement_deg = 2.0;  // Above it the 2D rotation replaces the other [deg].
   int min_inliers = 100;              // Of the 2D estimate, to replace.
   double max_sigma_deg = 0.2;         // The 2D estimate's own sigma, to replace [deg].
+  // No replacement when the checked rotation, with its best translation
+  // direction, explains at least this fraction of the essential model's
+  // inliers: the matches do not contradict it (a fast yaw trades against a
+  // sideways step, and the essential matrix may settle on the other
+  // solution). 0 turns the test off [1].
+  double max_checked_inlier_ratio = 0.95;
   // FAST threshold 10 instead of 20: more corners on smeared and plain walls,
   // where the check is most needed (on the 1,800-frame blurred benchmark
   // street_walk seed 1 2.85 -> 1.67 deg, corridor_walk seed 3 23.1 -> 19.5).
@@ -147,13 +153,19 @@ struct RotationCheck {
   PairwiseRotation rotation;      // It, when measured.
   double disagreement_deg = 0.0;  // Between it and the checked rotation.
   bool replace = false;           // The 2D rotation should replace the checked one.
+  // Essential inliers of the checked rotation with its best translation
+  // (computed only when the 2D rotation would replace it).
+  int checked_inliers = -1;
 };
 
 // Checks `b_from_a` (cam_b_from_cam_a) against the 2D rotation of the
 // features' images. The options must pass Check.
+// `translation_hint` (optional): the checked pose's translation direction
+// (in b), a start for the fit of the checked rotation's translation.
 RotationCheck CheckRotation(const PairwiseFeatures& a, const PairwiseFeatures& b,
                             const PinholeCamera& camera, const SO3d& b_from_a,
-                            const RotationCheckOptions& options);
+                            const RotationCheckOptions& options,
+                            const Eigen::Vector3d* translation_hint = nullptr);
 
 namespace internal {
 

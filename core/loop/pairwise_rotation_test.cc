@@ -223,6 +223,23 @@ TEST(CheckRotation, ReplacesATrackedRotationThatTurnedAway) {
   EXPECT_FALSE(right.replace);
   EXPECT_LT(right.disagreement_deg, 0.5);
 
+  // The bent rotation, with its best translation, explains far fewer of the
+  // matches than the 2D model: the matches contradict it.
+  EXPECT_GE(bent.checked_inliers, 0);
+  EXPECT_LT(bent.checked_inliers, options.max_checked_inlier_ratio * bent.rotation.inliers);
+
+  // A checked rotation the matches do not contradict is kept, however far
+  // it is from the 2D one: here the truth, with a disagreement threshold
+  // below the 2D estimate's own error so that only the inlier test decides.
+  ASSERT_EQ(right.rotation.model, PairwiseRotation::Model::kEssential);
+  RotationCheckOptions eager = options;
+  eager.max_disagreement_deg = 0.5 * std::max(right.disagreement_deg, 1e-3);
+  const RotationCheck kept = CheckRotation(a, b, camera, truth, eager);
+  EXPECT_FALSE(kept.replace);
+  EXPECT_GE(kept.checked_inliers, eager.max_checked_inlier_ratio * kept.rotation.inliers);
+  eager.max_checked_inlier_ratio = 0.0;  // The test off: the 2D rotation wins.
+  EXPECT_TRUE(CheckRotation(a, b, camera, truth, eager).replace);
+
   // A 2D estimate that is not well determined never replaces.
   RotationCheckOptions strict = options;
   strict.min_inliers = bent.rotation.inliers + 1;
