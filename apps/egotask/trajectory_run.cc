@@ -74,6 +74,24 @@ StatusOr<CameraModel> ChooseCamera(const TrajectoryRunOptions& options, const st
   return MakeCameraModel(*scaled);
 }
 
+namespace {
+
+// --NAME and --no-NAME for a boolean engine option, the default said in
+// words in --help (CLI11's "--x,!--no-x" shows the negation's value,
+// "{false}", which reads as the default). Giving both is a usage error.
+void AddSwitch(CLI::App& app, const std::string& name, bool* value, const std::string& what) {
+  const bool on_by_default = *value;
+  CLI::Option* on = app.add_flag_function(
+      "--" + name, [value](int64_t) { *value = true; },
+      what + (on_by_default ? " (the default)" : ""));
+  CLI::Option* off = app.add_flag_function(
+      "--no-" + name, [value](int64_t) { *value = false; },
+      on_by_default ? "Turn it off" : "Keep it off (the default)");
+  on->excludes(off);
+}
+
+}  // namespace
+
 void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
   auto* calib =
       app.add_option("--calib", options->calib_path, "Calibration file (JSON or OpenCV YAML)");
@@ -102,17 +120,17 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
                  "levels^2 per sigma^2]; 0 turns it off")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
-  app.add_flag("--rotation-check,!--no-rotation-check", options->engine.check_keyframe_rotations,
-               "Check each new keyframe's tracked rotation against the depth-free 2D rotation "
-               "from its parent and take the 2D one when they disagree (default on)");
-  app.add_flag("--ground-scale,!--no-ground-scale", options->engine.ground_scale,
-               "Hold the scale by the camera's height above the floor fitted to each keyframe's "
-               "depth (a head-mounted camera; default on)");
+  AddSwitch(app, "rotation-check", &options->engine.check_keyframe_rotations,
+            "Check each new keyframe's tracked rotation against the depth-free 2D rotation "
+            "from its parent and take the 2D one when they disagree");
+  AddSwitch(app, "ground-scale", &options->engine.ground_scale,
+            "Hold the scale by the camera's height above the floor fitted to each keyframe's "
+            "depth (right for a head-mounted camera)");
   // Ablations of the paper's contribution (section 4).
-  app.add_flag("--loop-closure,!--no-loop-closure", options->engine.loop.detect_loops,
-               "Close short local loops and correct rotations by rotation averaging (off by "
-               "default: on our benchmarks it has not yet lowered the rotation error, "
-               "docs/egomotion.md)");
+  AddSwitch(app, "loop-closure", &options->engine.loop.detect_loops,
+            "Close short local loops and correct rotations by rotation averaging (off by "
+            "default: on our benchmarks it has not yet lowered the rotation error, "
+            "docs/egomotion.md)");
   app.add_flag_function(
       "--no-rotation-averaging",
       [options](int64_t) { options->engine.loop.average_rotations = false; },
