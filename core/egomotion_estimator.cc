@@ -106,8 +106,10 @@ bool EgomotionOptions::Check(std::string* why) const {
   }
   if (check_keyframe_rotations &&
       (rotation_check_span < 1 || !(rotation_check_prior_veto_deg >= 0.0) ||
-       !rotation_check.Check(why))) {
+       rotation_check_triangle_min_inliers < 5 || !rotation_check.Check(why))) {
     if (rotation_check_span < 1) *why = "rotation_check_span must be at least 1";
+    if (rotation_check_triangle_min_inliers < 5)
+      *why = "rotation_check_triangle_min_inliers must be at least 5";
     if (!(rotation_check_prior_veto_deg >= 0.0))
       *why = "rotation_check_prior_veto_deg must be >= 0";
     return false;
@@ -1005,9 +1007,8 @@ class EgomotionEstimator::Impl {
           const RotationCheck long_check =
               CheckRotation(*grandparent.features, *features, working_camera(),
                             tracked_from_grandparent, options_.rotation_check);
-          // Over two keyframes the overlap is smaller: half the inliers will do.
           if (long_check.measured &&
-              long_check.rotation.inliers >= options_.rotation_check.min_inliers / 2) {
+              long_check.rotation.inliers >= options_.rotation_check_triangle_min_inliers) {
             const SO3d closed =
                 check.rotation.b_from_a * *checked_keyframes_[kept - 1].two_d_from_previous;
             const double error_deg =

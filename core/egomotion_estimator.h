@@ -96,6 +96,9 @@ struct EgomotionOptions {
   // (a wrong essential matrix is rarely wrong the same way twice); 0 turns
   // it off [deg].
   double rotation_check_triangle_deg = 1.0;
+  // The 2D rotation grandparent -> new of the triangle needs this many
+  // inliers (over two keyframes the overlap is smaller).
+  int rotation_check_triangle_min_inliers = 50;
 
   // Scale from the floor: a head-mounted camera stays at one height above
   // the floor it walks on, so the height of the floor fitted to each

@@ -335,10 +335,10 @@ bool PairwiseRotationOptions::Check(std::string* why) const {
 
 bool RotationCheckOptions::Check(std::string* why) const {
   if (!(max_disagreement_deg > 0.0) || min_inliers < 5 || !(max_sigma_deg > 0.0) ||
-      !(max_checked_inlier_ratio >= 0.0)) {
+      !(min_disagreement_sigmas >= 0.0) || !(max_checked_inlier_ratio >= 0.0)) {
     *why =
-        "rotation check: a positive disagreement, at least 5 inliers, a positive sigma, an "
-        "inlier ratio >= 0";
+        "rotation check: a positive disagreement, at least 5 inliers, a positive sigma, sigmas "
+        ">= 0, an inlier ratio >= 0";
     return false;
   }
   return pairwise.Check(why);
@@ -397,6 +397,7 @@ RotationCheck CheckRotation(const PairwiseFeatures& a, const PairwiseFeatures& b
   check.rotation = *measured;
   check.disagreement_deg = AngularDistance(measured->b_from_a, b_from_a) * 180.0 / M_PI;
   check.replace = check.disagreement_deg > options.max_disagreement_deg &&
+                  check.disagreement_deg > options.min_disagreement_sigmas * measured->sigma_deg &&
                   measured->inliers >= options.min_inliers &&
                   measured->sigma_deg <= options.max_sigma_deg;
   if (check.replace && measured->model == PairwiseRotation::Model::kEssential &&

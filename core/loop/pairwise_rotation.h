@@ -129,8 +129,16 @@ const char* PairwiseModelName(PairwiseRotation::Model model);
 // errors (10-20 deg on blurred frames) come with few inliers or a large sigma.
 struct RotationCheckOptions {
   double max_disagreement_deg = 2.0;  // Above it the 2D rotation replaces the other [deg].
-  int min_inliers = 100;              // Of the 2D estimate, to replace.
-  double max_sigma_deg = 0.2;         // The 2D estimate's own sigma, to replace [deg].
+  // The 2D estimate, to replace: at least this many inliers, a sigma of at
+  // most max_sigma_deg, and a disagreement of more than
+  // min_disagreement_sigmas of its sigma. On blurred corridor walls the
+  // essential matrix has 30-80 inliers and a sigma of 0.2-0.6 deg and is
+  // still within 0.5 deg of the truth where the tracker is 3-10 deg off
+  // (corridor_walk seed 3, the 1,800-frame benchmark: 100 inliers and 0.2 deg
+  // let the rotation error grow to 20 deg there, 40 and 0.6 to 10.7).
+  int min_inliers = 40;
+  double max_sigma_deg = 0.6;  // [deg]
+  double min_disagreement_sigmas = 4.0;
   // No replacement when the checked rotation, with its best translation
   // direction, explains at least this fraction of the essential model's
   // inliers: the matches do not contradict it (a fast yaw trades against a

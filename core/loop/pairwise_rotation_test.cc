@@ -234,6 +234,7 @@ TEST(CheckRotation, ReplacesATrackedRotationThatTurnedAway) {
   ASSERT_EQ(right.rotation.model, PairwiseRotation::Model::kEssential);
   RotationCheckOptions eager = options;
   eager.max_disagreement_deg = 0.5 * std::max(right.disagreement_deg, 1e-3);
+  eager.min_disagreement_sigmas = 0.0;
   const RotationCheck kept = CheckRotation(a, b, camera, truth, eager);
   EXPECT_FALSE(kept.replace);
   EXPECT_GE(kept.checked_inliers, eager.max_checked_inlier_ratio * kept.rotation.inliers);
@@ -249,6 +250,11 @@ TEST(CheckRotation, ReplacesATrackedRotationThatTurnedAway) {
   strict.max_sigma_deg = 0.5 * bent.rotation.sigma_deg;
   EXPECT_FALSE(
       CheckRotation(a, b, camera, AxisAngle(5.0, {1.0, 0.0, 0.0}) * truth, strict).replace);
+  // Nor one whose disagreement is within a few of its own sigmas.
+  strict = options;
+  strict.min_disagreement_sigmas = 1.1 * bent.disagreement_deg / bent.rotation.sigma_deg;
+  EXPECT_FALSE(
+      CheckRotation(a, b, camera, AxisAngle(5.0, {1.0, 0.0, 0.0}) * truth, strict).replace);
 
   // Nothing to match (a blank image): no measurement, nothing replaced.
   const PairwiseFeatures blank = ExtractPairwiseFeatures(
@@ -261,6 +267,9 @@ TEST(CheckRotation, ReplacesATrackedRotationThatTurnedAway) {
   invalid.min_inliers = 0;
   EXPECT_FALSE(invalid.Check(&why));
   EXPECT_NE(why.find("rotation check"), std::string::npos);
+  invalid = options;
+  invalid.min_disagreement_sigmas = -1.0;
+  EXPECT_FALSE(invalid.Check(&why));
 }
 
 }  // namespace
