@@ -125,6 +125,13 @@ bool EgomotionOptions::Check(std::string* why) const {
     }
     return false;
   }
+  if (ground_tilt && (!ground.Check(why) || !(ground_tilt_gain > 0.0 && ground_tilt_gain <= 1.0) ||
+                      !(ground_tilt_max_deg > 0.0) || ground_reference_keyframes < 1)) {
+    if (why->empty() || why->rfind("ground", 0) != 0) {
+      *why = "ground tilt: gain in (0, 1], a positive angle, reference keyframes >= 1";
+    }
+    return false;
+  }
   if (max_lost_frames < 1 || !(max_rotation_hypothesis_deg >= 0.0)) {
     *why = "max_lost_frames must be at least 1";
     return false;
@@ -138,8 +145,8 @@ std::string EgomotionSummary::BriefReport() const {
       << lost << " lost; " << keyframes << " keyframes, " << relocalisations << " relocalisations, "
       << loops << " loops, " << rotation_corrections << " rotation corrections, "
       << rotation_checks_applied << " keyframe rotations from 2D (" << rotation_checks_vetoed
-      << " vetoed), " << ground_scale_updates << " scales from the floor, " << breaks << " breaks ("
-      << initialization << " start)";
+      << " vetoed), " << ground_scale_updates << " scales and " << ground_tilt_updates
+      << " tilts from the floor, " << breaks << " breaks (" << initialization << " start)";
   return out.str();
 }
 
@@ -799,7 +806,13 @@ class EgomotionEstimator::Impl {
 
     Sim3d world_from_new = active_.world_from_keyframe * Sim3d(frame_from_keyframe.inverse());
     CheckKeyframeRotation(working, keyframe->id, index, &world_from_new);
-    world_from_new.set_scale(world_from_new.scale() * GroundScaleFactor());
+    const FloorCorrection floor = CorrectionFromFloor();
+    world_from_new.set_scale(world_from_new.scale() * floor.scale);
+    if (floor.tilt) {
+      SpreadCorrection(active_.keyframe->frame_index, index, *floor.tilt);
+      world_from_new = Sim3d(world_from_new.scale(), *floor.tilt * world_from_new.rotation(),
+                             world_from_new.translation());
+    }
     // Mean inverse depth back to 1: depths scale by `mean`, so the keyframe's
     // unit is 1/mean of the old one in world terms.
     const double mean = keyframe->depth.MeanInverseDepth();
@@ -895,23 +908,48 @@ class EgomotionEstimator::Impl {
     }
   }
 
-  // The factor for the next keyframe's scale from the floor of the active
+  struct FloorCorrection {
+    double scale = 1.0;        // For the next keyframe's scale.
+    std::optional<SO3d> tilt;  // For its world rotation (left).
+  };
+
+  // The corrections of the next keyframe from the floor of the active
   // keyframe, whose depth has seen all its frames (EgomotionOptions::
-  // ground_scale); 1 when there is no floor or while the reference forms.
-  double GroundScaleFactor() {
+  // ground_scale and ground_tilt); none when there is no floor or while the
+  // references form.
+  FloorCorrection CorrectionFromFloor() {
+    FloorCorrection correction;
     const Sim3d& world_from_keyframe = active_.world_from_keyframe;
     const Eigen::Vector3d down_in_world =
         world_from_keyframe.rotation().matrix() * Eigen::Vector3d::UnitY();
     down_sum_ += down_in_world;
-    if (!options_.ground_scale) return 1.0;
+    if (!options_.ground_scale && !options_.ground_tilt) return correction;
     const Clock::time_point start = Clock::now();
     const Eigen::Vector3d down_in_cam =
         world_from_keyframe.rotation().matrix().transpose() * down_sum_;
     const std::optional<GroundPlane> plane =
         FitGroundPlane(active_.keyframe->depth, working_camera(), down_in_cam, options_.ground,
                        options_.seed + static_cast<uint64_t>(active_.keyframe->id));
+    if (plane && options_.ground_tilt) {
+      const Eigen::Vector3d floor_down =
+          world_from_keyframe.rotation().matrix() * plane->normal_in_cam;
+      if (reference_downs_ < options_.ground_reference_keyframes) {
+        reference_down_ += floor_down;
+        ++reference_downs_;
+      } else {
+        const SO3d tilt =
+            FloorTiltCorrection(floor_down, reference_down_, options_.ground_tilt_gain,
+                                options_.ground_tilt_max_deg * M_PI / 180.0);
+        EGO_LOG(kDebug) << "floor of keyframe " << active_.keyframe->id << ": tilt correction "
+                        << tilt.Log().norm() * 180.0 / M_PI << " deg";
+        if (tilt.Log().norm() > 0.0) {
+          correction.tilt = tilt;
+          ++summary_.ground_tilt_updates;
+        }
+      }
+    }
     double factor = 1.0;
-    if (plane) {
+    if (plane && options_.ground_scale) {
       const double height = plane->height * world_from_keyframe.scale();
       if (static_cast<int>(reference_heights_.size()) < options_.ground_reference_keyframes) {
         reference_heights_.push_back(height);
@@ -936,7 +974,8 @@ class EgomotionEstimator::Impl {
       }
     }
     summary_.time_s["ground_scale"] += SecondsSince(start);
-    return factor;
+    correction.scale = factor;
+    return correction;
   }
 
   // The rotation check of a new keyframe (EgomotionOptions::rotation_check):
@@ -1185,6 +1224,8 @@ class EgomotionEstimator::Impl {
   Eigen::Vector3d down_sum_ = Eigen::Vector3d::Zero();
   std::vector<double> reference_heights_;
   double reference_height_ = 0.0;
+  Eigen::Vector3d reference_down_ = Eigen::Vector3d::Zero();  // Sum of the first floor normals.
+  int reference_downs_ = 0;
   int ground_off_run_ = 0;  // Floors in a row more than ground_max_log_ratio off.
   // The last rotation_check_span keyframes with their ORB features, oldest first.
   struct CheckedKeyframe {

@@ -116,6 +116,19 @@ struct EgomotionOptions {
   int ground_reference_keyframes = 5;  // [keyframes]
   double ground_max_log_ratio = 0.3;   // [1]
   int ground_confirm_keyframes = 3;    // [keyframes]
+  // Tilt from the floor: the same floor's normal fixes the camera's pitch
+  // and roll against gravity. The mean of the first
+  // ground_reference_keyframes floor normals (in the world) is the
+  // reference; each later floor turns the next keyframe (and the frames
+  // since the floor's keyframe, by a growing part) ground_tilt_gain of the
+  // way from its normal to the reference (FloorTiltCorrection), unless the
+  // two are more than ground_tilt_max_deg apart. On the 1,800-frame blurred
+  // walks the floor normal is within 0.5 deg of the true down (median;
+  // corridor_walk seed 2), the tracked tilt drifts by 2-10 deg in fast head
+  // turns.
+  bool ground_tilt = true;
+  double ground_tilt_gain = 0.3;     // [1]
+  double ground_tilt_max_deg = 5.0;  // [deg]
   // Keyframes.
   int keyframe_interval = 10;       // Frames between keyframes, at most [frames].
   double keyframe_distance = 0.12;  // Or when |t| * mean inverse depth exceeds this [1].
@@ -186,6 +199,7 @@ struct EgomotionSummary {
   int rotation_checks_applied = 0;       // Keyframe rotations replaced by the 2D rotation.
   int rotation_checks_vetoed = 0;        // Replacements vetoed (matches, priors, triangle).
   int ground_scale_updates = 0;          // Keyframe scales pulled towards the floor height.
+  int ground_tilt_updates = 0;           // Keyframe rotations tilted towards the floor's.
   double max_correction_deg = 0.0;       // Largest rotation change of a keyframe [deg].
   std::string initialization;            // "two-view" or "random" (of the first segment).
   std::map<std::string, double> time_s;  // Wall time per stage.

@@ -112,6 +112,9 @@ TEST(EgomotionTest, StreetWalkIsTrackedWithoutBreaks) {
   // after the five reference keyframes, most of the others.
   EXPECT_GE(run.summary.ground_scale_updates, (run.summary.keyframes - 5) / 2)
       << run.summary.BriefReport();
+  // And its normal corrects the tilt (EgomotionOptions::ground_tilt).
+  EXPECT_GE(run.summary.ground_tilt_updates, (run.summary.keyframes - 5) / 2)
+      << run.summary.BriefReport();
 }
 
 TEST(EgomotionTest, StreetWalkWithBlurIsTrackedWithoutBreaks) {

@@ -126,6 +126,9 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
   AddSwitch(app, "ground-scale", &options->engine.ground_scale,
             "Hold the scale by the camera's height above the floor fitted to each keyframe's "
             "depth (right for a head-mounted camera)");
+  AddSwitch(app, "ground-tilt", &options->engine.ground_tilt,
+            "Hold the camera's pitch and roll by the normal of the floor fitted to each "
+            "keyframe's depth");
   // Ablations of the paper's contribution (section 4).
   AddSwitch(app, "loop-closure", &options->engine.loop.detect_loops,
             "Close short local loops and correct rotations by rotation averaging (off by "

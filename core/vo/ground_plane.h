@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/camera/pinhole_camera.h"
+#include "core/geometry/so3.h"
 #include "core/vo/depth_map.h"
 
 namespace ego {
@@ -58,5 +59,17 @@ struct GroundPlane {
 std::optional<GroundPlane> FitGroundPlane(const DepthMap& depth, const PinholeCamera& camera,
                                           const Eigen::Vector3d& down_in_cam,
                                           const GroundPlaneOptions& options, uint64_t seed);
+
+// The tilt correction of a camera from its floor: the world rotation that
+// turns `measured_down` (the floor normal in the world, through the
+// camera's estimated rotation) `gain` of the way towards `reference_down`
+// (the floor normal of the first keyframes), about their common
+// perpendicular. The floor fixes the camera's pitch and roll against
+// gravity, not its heading: the correction has no component about the
+// reference. Identity when the two are more than `max_angle_rad` apart (a
+// ramp, a step, a wall taken for the floor) or the same. Neither need be
+// unit.
+SO3d FloorTiltCorrection(const Eigen::Vector3d& measured_down,
+                         const Eigen::Vector3d& reference_down, double gain, double max_angle_rad);
 
 }  // namespace ego
