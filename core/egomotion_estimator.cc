@@ -125,10 +125,14 @@ bool EgomotionOptions::Check(std::string* why) const {
     }
     return false;
   }
-  if (ground_tilt && (!ground.Check(why) || !(ground_tilt_gain > 0.0 && ground_tilt_gain <= 1.0) ||
-                      !(ground_tilt_max_deg > 0.0) || ground_reference_keyframes < 1)) {
+  if (ground_tilt &&
+      (!ground.Check(why) || !(ground_tilt_gain > 0.0 && ground_tilt_gain <= 1.0) ||
+       !(ground_tilt_deadband_deg >= 0.0) || !(ground_tilt_max_deg > ground_tilt_deadband_deg) ||
+       ground_reference_keyframes < 1)) {
     if (why->empty() || why->rfind("ground", 0) != 0) {
-      *why = "ground tilt: gain in (0, 1], a positive angle, reference keyframes >= 1";
+      *why =
+          "ground tilt: gain in (0, 1], a deadband >= 0 below the largest angle, reference "
+          "keyframes >= 1";
     }
     return false;
   }
@@ -939,6 +943,7 @@ class EgomotionEstimator::Impl {
       } else {
         const SO3d tilt =
             FloorTiltCorrection(floor_down, reference_down_, options_.ground_tilt_gain,
+                                options_.ground_tilt_deadband_deg * M_PI / 180.0,
                                 options_.ground_tilt_max_deg * M_PI / 180.0);
         EGO_LOG(kDebug) << "floor of keyframe " << active_.keyframe->id << ": tilt correction "
                         << tilt.Log().norm() * 180.0 / M_PI << " deg";

@@ -121,14 +121,18 @@ struct EgomotionOptions {
   // ground_reference_keyframes floor normals (in the world) is the
   // reference; each later floor turns the next keyframe (and the frames
   // since the floor's keyframe, by a growing part) ground_tilt_gain of the
-  // way from its normal to the reference (FloorTiltCorrection), unless the
-  // two are more than ground_tilt_max_deg apart. On the 1,800-frame blurred
-  // walks the floor normal is within 0.5 deg of the true down (median;
-  // corridor_walk seed 2), the tracked tilt drifts by 2-10 deg in fast head
-  // turns.
+  // way from its normal to the reference for the part of their angle beyond
+  // ground_tilt_deadband_deg (FloorTiltCorrection), unless the two are more
+  // than ground_tilt_max_deg apart. On the 1,800-frame blurred walks the
+  // floor normal is within 0.5 deg of the true down (median; corridor_walk
+  // seed 2), the tracked tilt drifts by 2-10 deg in fast head turns. The
+  // deadband keeps the floor's noise out of the rotation: without it the
+  // GoPro clip's rotation error went 0.13 -> 0.49 deg and the synthetic
+  // walks' 1 s rotation drift doubled.
   bool ground_tilt = true;
-  double ground_tilt_gain = 0.3;     // [1]
-  double ground_tilt_max_deg = 5.0;  // [deg]
+  double ground_tilt_gain = 0.3;          // [1]
+  double ground_tilt_deadband_deg = 1.5;  // [deg]
+  double ground_tilt_max_deg = 5.0;       // [deg]
   // Keyframes.
   int keyframe_interval = 10;       // Frames between keyframes, at most [frames].
   double keyframe_distance = 0.12;  // Or when |t| * mean inverse depth exceeds this [1].

@@ -112,8 +112,10 @@ TEST(EgomotionTest, StreetWalkIsTrackedWithoutBreaks) {
   // after the five reference keyframes, most of the others.
   EXPECT_GE(run.summary.ground_scale_updates, (run.summary.keyframes - 5) / 2)
       << run.summary.BriefReport();
-  // And its normal corrects the tilt (EgomotionOptions::ground_tilt).
-  EXPECT_GE(run.summary.ground_tilt_updates, (run.summary.keyframes - 5) / 2)
+  // Its normal agrees with the tracked tilt to within the deadband on a
+  // walk without blur (EgomotionOptions::ground_tilt): the floor's noise
+  // does not turn the camera.
+  EXPECT_LE(run.summary.ground_tilt_updates, run.summary.keyframes / 4)
       << run.summary.BriefReport();
 }
 

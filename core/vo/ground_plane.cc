@@ -156,13 +156,14 @@ std::optional<GroundPlane> FitGroundPlane(const DepthMap& depth, const PinholeCa
 }
 
 SO3d FloorTiltCorrection(const Eigen::Vector3d& measured_down,
-                         const Eigen::Vector3d& reference_down, double gain, double max_angle_rad) {
+                         const Eigen::Vector3d& reference_down, double gain, double deadband_rad,
+                         double max_angle_rad) {
   const Eigen::Vector3d measured = measured_down.normalized();
   const Eigen::Vector3d reference = reference_down.normalized();
   const Eigen::Vector3d axis = measured.cross(reference);
   const double angle = std::atan2(axis.norm(), measured.dot(reference));
-  if (!(angle <= max_angle_rad) || axis.norm() < 1e-12) return SO3d();
-  return SO3d::Exp(gain * angle * axis.normalized());
+  if (!(angle <= max_angle_rad) || !(angle > deadband_rad) || axis.norm() < 1e-12) return SO3d();
+  return SO3d::Exp(gain * (angle - deadband_rad) * axis.normalized());
 }
 
 }  // namespace ego

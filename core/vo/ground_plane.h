@@ -64,12 +64,14 @@ std::optional<GroundPlane> FitGroundPlane(const DepthMap& depth, const PinholeCa
 // turns `measured_down` (the floor normal in the world, through the
 // camera's estimated rotation) `gain` of the way towards `reference_down`
 // (the floor normal of the first keyframes), about their common
-// perpendicular. The floor fixes the camera's pitch and roll against
-// gravity, not its heading: the correction has no component about the
-// reference. Identity when the two are more than `max_angle_rad` apart (a
-// ramp, a step, a wall taken for the floor) or the same. Neither need be
-// unit.
+// perpendicular, for the part of their angle beyond `deadband_rad` (the
+// floor normal's own noise): angle -> gain * (angle - deadband). The floor
+// fixes the camera's pitch and roll against gravity, not its heading: the
+// correction has no component about the reference. Identity when the two
+// are within the deadband or more than `max_angle_rad` apart (a ramp, a
+// step, a wall taken for the floor). Neither need be unit.
 SO3d FloorTiltCorrection(const Eigen::Vector3d& measured_down,
-                         const Eigen::Vector3d& reference_down, double gain, double max_angle_rad);
+                         const Eigen::Vector3d& reference_down, double gain, double deadband_rad,
+                         double max_angle_rad);
 
 }  // namespace ego

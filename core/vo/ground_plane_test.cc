@@ -90,22 +90,33 @@ TEST(GroundPlane, TiltCorrectionTurnsTheFloorTowardsTheReference) {
   const SO3d yaw = SO3d::Exp(Eigen::Vector3d(0.0, 0.0, 0.7));
   const Eigen::Vector3d measured =
       (tilt_error * yaw).matrix() * (yaw.inverse().matrix() * reference.normalized());
-  const SO3d full = FloorTiltCorrection(measured, reference, 1.0, 5.0 * M_PI / 180.0);
+  const SO3d full = FloorTiltCorrection(measured, reference, 1.0, 0.0, 5.0 * M_PI / 180.0);
   EXPECT_NEAR((full.matrix() * measured).dot(reference.normalized()), 1.0, 1e-12);
   // The correction is about a horizontal axis only, and undoes the error.
   EXPECT_NEAR(full.Log().dot(reference.normalized()), 0.0, 1e-12);
   EXPECT_LT((full * tilt_error).Log().norm(), 1e-9);
   // A gain turns part of the way.
-  const SO3d part = FloorTiltCorrection(measured, reference, 0.3, 5.0 * M_PI / 180.0);
+  const SO3d part = FloorTiltCorrection(measured, reference, 0.3, 0.0, 5.0 * M_PI / 180.0);
   EXPECT_NEAR(part.Log().norm() * 180.0 / M_PI, 0.9, 1e-9);
   const double left_deg =
       std::acos(std::clamp((part.matrix() * measured).dot(reference.normalized()), -1.0, 1.0)) *
       180.0 / M_PI;
   EXPECT_NEAR(left_deg, 2.1, 1e-6);
+  // A deadband (the floor's own noise) is not corrected: 3 deg with 1 deg
+  // of deadband and a full gain leaves 1 deg; 3 deg within 4 is left alone.
+  const SO3d beyond =
+      FloorTiltCorrection(measured, reference, 1.0, 1.0 * M_PI / 180.0, 5.0 * M_PI / 180.0);
+  EXPECT_NEAR(beyond.Log().norm() * 180.0 / M_PI, 2.0, 1e-9);
+  EXPECT_LT(FloorTiltCorrection(measured, reference, 1.0, 4.0 * M_PI / 180.0, 5.0 * M_PI / 180.0)
+                .Log()
+                .norm(),
+            1e-15);
   // Beyond the limit (a ramp, a wall taken for the floor), and when already
   // aligned: nothing.
-  EXPECT_LT(FloorTiltCorrection(measured, reference, 0.3, 2.0 * M_PI / 180.0).Log().norm(), 1e-15);
-  EXPECT_LT(FloorTiltCorrection(reference, reference, 0.3, 5.0 * M_PI / 180.0).Log().norm(), 1e-15);
+  EXPECT_LT(FloorTiltCorrection(measured, reference, 0.3, 0.0, 2.0 * M_PI / 180.0).Log().norm(),
+            1e-15);
+  EXPECT_LT(FloorTiltCorrection(reference, reference, 0.3, 0.0, 5.0 * M_PI / 180.0).Log().norm(),
+            1e-15);
 }
 
 TEST(GroundPlane, OptionsAreChecked) {
