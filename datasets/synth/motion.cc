@@ -169,6 +169,8 @@ bool HeadMotionOptions::Check(std::string* why) const {
     return fail(
         "the smallest glance cannot turn within glance_max_rise_s below the peak speed limit");
   }
+  if (!(standing_speed_m_s >= 0.0 && standing_speed_m_s < walk_speed_min))
+    return fail("standing_speed_m_s must be in [0, walk_speed_min)");
   if (!(fixation_min_s > 0.0 && fixation_min_s <= fixation_max_s))
     return fail("bad fixation duration range");
   if (fixation_tremor_deg < 0.0) return fail("fixation_tremor_deg must be non-negative");
@@ -557,7 +559,9 @@ StatusOr<HeadTrajectory> GenerateHeadMotion(const World& world, const std::vecto
   traj.labels_.resize(static_cast<size_t>(options.num_frames));
   for (int i = 0; i < options.num_frames; ++i) {
     FrameLabel& label = traj.labels_[static_cast<size_t>(i)];
-    label.activity = traj.ActivityAt(traj.FrameTime(i));
+    const HeadTrajectory::Sample body = traj.Interpolate(traj.FrameTime(i));
+    label.activity = body.speed < options.standing_speed_m_s ? Activity::kStationary
+                                                             : static_cast<Activity>(body.activity);
     for (const Fixation& f : traj.fixations_) {
       if (i >= f.start_frame && i <= f.end_frame) label.fixation_id = f.id;
     }

@@ -59,6 +59,13 @@ struct HeadMotionOptions {
   double fixation_min_s = 1.5;   // gaze fixation duration (seconds)
   double fixation_max_s = 4.0;
   double fixation_tremor_deg = 0.15;  // head tremor around the fixated point (degrees)
+  // Labels only (the motion is not changed): a frame of a walking or climbing
+  // episode whose body moves slower than this is labelled stationary, as at
+  // the first and last frames of a walk that starts or ends standing. A
+  // standing head sways at up to about this speed (10-frame head speed while
+  // standing in mixed_day: 90th percentile 0.04-0.06 m/s), so slower walking
+  // cannot be told from standing by anything on the head.
+  double standing_speed_m_s = 0.05;
 
   bool Check(std::string* why) const;
 };

@@ -227,6 +227,29 @@ TEST(MotionTest, MixedDayHasEveryActivityStillStopsStairsAndFixations) {
   }
 }
 
+// A walk that starts or ends standing is labelled stationary while the body is
+// slower than standing_speed_m_s (the labels say what the motion shows); the
+// motion's own activity elsewhere.
+TEST(MotionTest, LabelsAreStationaryWhileTheBodyIsStill) {
+  const Scenario scenario = Build("mixed_day", 1200);
+  const HeadTrajectory& traj = scenario.trajectory;
+  const double standing_speed = HeadMotionOptions().standing_speed_m_s;
+  int relabelled = 0;
+  for (int i = 0; i < traj.num_frames(); ++i) {
+    const double t = traj.FrameTime(i);
+    const Activity label = traj.labels()[static_cast<size_t>(i)].activity;
+    if (traj.BodySpeedAt(t) < standing_speed) {
+      EXPECT_EQ(label, Activity::kStationary) << "frame " << i;
+      if (traj.ActivityAt(t) != Activity::kStationary) ++relabelled;
+    } else {
+      EXPECT_EQ(label, traj.ActivityAt(t)) << "frame " << i;
+    }
+  }
+  // Every stop of mixed_day has a few such frames on either side.
+  EXPECT_GE(relabelled, 6);
+  EXPECT_LE(relabelled, 60);
+}
+
 TEST(MotionTest, PoseIsSmoothAndDeterministic) {
   const Scenario a = Build("corridor_walk", 300, 5), b = Build("corridor_walk", 300, 5),
                  c = Build("corridor_walk", 300, 6);
