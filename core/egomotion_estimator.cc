@@ -76,6 +76,18 @@ const char* FrameStatusName(FrameStatus status) {
   return "lost";
 }
 
+FloorTiltOptions EgomotionOptions::FloorTilt() const {
+  FloorTiltOptions tilt;
+  tilt.reference_floors = ground_reference_keyframes;
+  tilt.gain = ground_tilt_gain;
+  tilt.deadband_deg = ground_tilt_deadband_deg;
+  tilt.max_deg = ground_tilt_max_deg;
+  tilt.confirm_floors = ground_confirm_keyframes;
+  tilt.agree_deg = ground_tilt_agree_deg;
+  tilt.confirmed_max_deg = ground_tilt_confirmed_max_deg;
+  return tilt;
+}
+
 bool EgomotionOptions::Check(std::string* why) const {
   if (!undistort.Check(why) || !tracker.Check(why) || !mapper.Check(why) ||
       !rotation_prior.Check(why) || !loop.Check(why)) {
@@ -125,17 +137,7 @@ bool EgomotionOptions::Check(std::string* why) const {
     }
     return false;
   }
-  if (ground_tilt &&
-      (!ground.Check(why) || !(ground_tilt_gain > 0.0 && ground_tilt_gain <= 1.0) ||
-       !(ground_tilt_deadband_deg >= 0.0) || !(ground_tilt_max_deg > ground_tilt_deadband_deg) ||
-       ground_reference_keyframes < 1)) {
-    if (why->empty() || why->rfind("ground", 0) != 0) {
-      *why =
-          "ground tilt: gain in (0, 1], a deadband >= 0 below the largest angle, reference "
-          "keyframes >= 1";
-    }
-    return false;
-  }
+  if (ground_tilt && (!ground.Check(why) || !FloorTilt().Check(why))) return false;
   if (max_lost_frames < 1 || !(max_rotation_hypothesis_deg >= 0.0)) {
     *why = "max_lost_frames must be at least 1";
     return false;
@@ -162,7 +164,8 @@ class EgomotionEstimator::Impl {
         options_(options),
         tracker_(options.tracker),
         mapper_(options.mapper),
-        loop_closer_(options.loop, undistorter_.working_camera()) {}
+        loop_closer_(options.loop, undistorter_.working_camera()),
+        floor_tilt_(options.FloorTilt()) {}
 
   ~Impl() { CompletePendingUpdate(); }
 
@@ -937,20 +940,14 @@ class EgomotionEstimator::Impl {
     if (plane && options_.ground_tilt) {
       const Eigen::Vector3d floor_down =
           world_from_keyframe.rotation().matrix() * plane->normal_in_cam;
-      if (reference_downs_ < options_.ground_reference_keyframes) {
-        reference_down_ += floor_down;
-        ++reference_downs_;
-      } else {
-        const SO3d tilt =
-            FloorTiltCorrection(floor_down, reference_down_, options_.ground_tilt_gain,
-                                options_.ground_tilt_deadband_deg * M_PI / 180.0,
-                                options_.ground_tilt_max_deg * M_PI / 180.0);
-        EGO_LOG(kDebug) << "floor of keyframe " << active_.keyframe->id << ": tilt correction "
-                        << tilt.Log().norm() * 180.0 / M_PI << " deg";
-        if (tilt.Log().norm() > 0.0) {
-          correction.tilt = tilt;
-          ++summary_.ground_tilt_updates;
-        }
+      const SO3d tilt = floor_tilt_.Update(floor_down);
+      EGO_LOG(kDebug) << "floor of keyframe " << active_.keyframe->id << ": "
+                      << floor_tilt_.last_angle_deg() << " deg off the reference ("
+                      << floor_tilt_.off_run() << " in a row beyond the gate), tilt correction "
+                      << tilt.Log().norm() * 180.0 / M_PI << " deg";
+      if (tilt.Log().norm() > 0.0) {
+        correction.tilt = tilt;
+        ++summary_.ground_tilt_updates;
       }
     }
     double factor = 1.0;
@@ -1229,8 +1226,7 @@ class EgomotionEstimator::Impl {
   Eigen::Vector3d down_sum_ = Eigen::Vector3d::Zero();
   std::vector<double> reference_heights_;
   double reference_height_ = 0.0;
-  Eigen::Vector3d reference_down_ = Eigen::Vector3d::Zero();  // Sum of the first floor normals.
-  int reference_downs_ = 0;
+  FloorTiltTracker floor_tilt_;
   int ground_off_run_ = 0;  // Floors in a row more than ground_max_log_ratio off.
   // The last rotation_check_span keyframes with their ORB features, oldest first.
   struct CheckedKeyframe {

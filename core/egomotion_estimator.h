@@ -133,6 +133,14 @@ struct EgomotionOptions {
   double ground_tilt_gain = 0.3;          // [1]
   double ground_tilt_deadband_deg = 1.5;  // [deg]
   double ground_tilt_max_deg = 5.0;       // [deg]
+  // A floor beyond ground_tilt_max_deg is taken when ground_confirm_keyframes
+  // in a row are, each within ground_tilt_agree_deg of the one before: then
+  // the tracked tilt, not the floor, is off (a fast head turn with blur threw
+  // it 20 deg in sharp_turns seed 2), and angles up to
+  // ground_tilt_confirmed_max_deg are corrected by the same gain
+  // (FloorTiltTracker). 0 leaves them alone.
+  double ground_tilt_agree_deg = 2.0;           // [deg]
+  double ground_tilt_confirmed_max_deg = 30.0;  // [deg]
   // Keyframes.
   int keyframe_interval = 10;       // Frames between keyframes, at most [frames].
   double keyframe_distance = 0.12;  // Or when |t| * mean inverse depth exceeds this [1].
@@ -171,6 +179,8 @@ struct EgomotionOptions {
   bool threaded_mapping = true;
 
   bool Check(std::string* why) const;
+  // The ground_tilt_* and ground_reference/confirm_keyframes fields as one.
+  FloorTiltOptions FloorTilt() const;
 };
 
 // The estimate for one frame, as known when Process returns.

@@ -166,4 +166,54 @@ SO3d FloorTiltCorrection(const Eigen::Vector3d& measured_down,
   return SO3d::Exp(gain * (angle - deadband_rad) * axis.normalized());
 }
 
+bool FloorTiltOptions::Check(std::string* why) const {
+  const auto fail = [why](const char* message) {
+    if (why != nullptr) *why = message;
+    return false;
+  };
+  if (reference_floors < 1 || confirm_floors < 1)
+    return fail("ground tilt: reference and confirm floors must be >= 1");
+  if (!(gain > 0.0 && gain <= 1.0)) return fail("ground tilt: gain must be in (0, 1]");
+  if (!(deadband_deg >= 0.0 && max_deg > deadband_deg))
+    return fail("ground tilt: a deadband >= 0 below the largest angle");
+  if (!(agree_deg > 0.0)) return fail("ground tilt: agree_deg must be > 0");
+  if (!(confirmed_max_deg >= 0.0 && confirmed_max_deg < 90.0))
+    return fail("ground tilt: confirmed_max_deg must be in [0, 90)");
+  return true;
+}
+
+namespace {
+double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+}  // namespace
+
+SO3d FloorTiltTracker::Update(const Eigen::Vector3d& floor_down) {
+  constexpr double kRad = M_PI / 180.0;
+  if (reference_count_ < options_.reference_floors) {
+    reference_ += floor_down.normalized();
+    ++reference_count_;
+    return SO3d();
+  }
+  const double angle = AngleBetween(floor_down, reference_);
+  last_angle_deg_ = angle / kRad;
+  double max_angle = options_.max_deg * kRad;
+  if (angle > max_angle) {
+    const bool agrees =
+        off_run_ > 0 && AngleBetween(floor_down, last_off_) <= options_.agree_deg * kRad;
+    off_run_ = agrees ? off_run_ + 1 : 1;
+    last_off_ = floor_down;
+    if (off_run_ >= options_.confirm_floors) {
+      max_angle = std::max(max_angle, options_.confirmed_max_deg * kRad);
+    }
+  } else {
+    off_run_ = 0;
+  }
+  const SO3d correction = FloorTiltCorrection(floor_down, reference_, options_.gain,
+                                              options_.deadband_deg * kRad, max_angle);
+  // The next floor is measured in the corrected world.
+  last_off_ = correction.matrix() * last_off_;
+  return correction;
+}
+
 }  // namespace ego

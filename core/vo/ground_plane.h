@@ -74,4 +74,47 @@ SO3d FloorTiltCorrection(const Eigen::Vector3d& measured_down,
                          const Eigen::Vector3d& reference_down, double gain, double deadband_rad,
                          double max_angle_rad);
 
+struct FloorTiltOptions {
+  int reference_floors = 5;         // Their mean normal is the reference [floors].
+  double gain = 0.3;                // [1]
+  double deadband_deg = 1.5;        // The floor normal's noise [deg].
+  double max_deg = 5.0;             // Farther floors wait for confirmation [deg].
+  int confirm_floors = 3;           // In a row beyond max_deg, agreeing [floors].
+  double agree_deg = 2.0;           // Between consecutive ones [deg].
+  double confirmed_max_deg = 30.0;  // Largest confirmed angle; 0: none [deg].
+
+  bool Check(std::string* why) const;
+};
+
+// The tilt corrections of a sequence of keyframes from their floors: the
+// first `reference_floors` floor normals (in the world) make the reference;
+// each later one gives the FloorTiltCorrection for the next keyframe. A
+// floor more than max_deg off (a ramp, a step, a wall taken for the floor,
+// or a tracked tilt that a fast turn threw off by more) is taken only when
+// it is the confirm_floors-th in a row that is, each within agree_deg of
+// the one before: a wrong floor does not repeat, a tilted world does; then
+// angles up to confirmed_max_deg are corrected, by the same gain.
+class FloorTiltTracker {
+ public:
+  explicit FloorTiltTracker(const FloorTiltOptions& options) : options_(options) {}
+
+  // The world rotation for the next keyframe from the floor normal
+  // `floor_down` (in the world, through the keyframe's estimated rotation;
+  // need not be unit): identity while the reference forms and when nothing
+  // is to be corrected. The caller applies it to the next keyframe, whose
+  // floor is then measured in the corrected world.
+  SO3d Update(const Eigen::Vector3d& floor_down);
+
+  double last_angle_deg() const { return last_angle_deg_; }  // Of the last floor.
+  int off_run() const { return off_run_; }                   // Floors in a row beyond max_deg.
+
+ private:
+  FloorTiltOptions options_;
+  Eigen::Vector3d reference_ = Eigen::Vector3d::Zero();
+  int reference_count_ = 0;
+  int off_run_ = 0;
+  Eigen::Vector3d last_off_ = Eigen::Vector3d::UnitY();  // The last floor beyond max_deg.
+  double last_angle_deg_ = 0.0;
+};
+
 }  // namespace ego

@@ -119,6 +119,73 @@ TEST(GroundPlane, TiltCorrectionTurnsTheFloorTowardsTheReference) {
             1e-15);
 }
 
+// Down tilted by `deg` about the world x axis (z up: down is -z).
+Eigen::Vector3d DownTilted(double deg) {
+  return SO3d::Exp(Eigen::Vector3d(deg * M_PI / 180.0, 0.0, 0.0)).matrix() *
+         Eigen::Vector3d(0.0, 0.0, -1.0);
+}
+
+double AngleDeg(const SO3d& rotation) { return rotation.Log().norm() * 180.0 / M_PI; }
+
+TEST(GroundPlane, FloorTiltTrackerCorrectsAConfirmedLargeTilt) {
+  FloorTiltOptions options;  // Reference of 5, gain 0.3, deadband 1.5, gate 5, confirm 3.
+  FloorTiltTracker tracker(options);
+  // The reference forms from the first floors (+-0.3 deg of noise).
+  for (double deg : {0.3, -0.3, 0.2, -0.2, 0.0}) {
+    EXPECT_LT(AngleDeg(tracker.Update(DownTilted(deg))), 1e-15);
+  }
+  // Within the gate: corrected at once, beyond the deadband only.
+  EXPECT_NEAR(AngleDeg(tracker.Update(DownTilted(3.5))), 0.3 * (3.5 - 1.5), 1e-6);
+  EXPECT_LT(AngleDeg(tracker.Update(DownTilted(1.0))), 1e-15);
+  // A single floor far off (a ramp, a wall) is ignored, and so are far
+  // floors that disagree with each other.
+  EXPECT_LT(AngleDeg(tracker.Update(DownTilted(20.0))), 1e-15);
+  EXPECT_LT(AngleDeg(tracker.Update(DownTilted(-12.0))), 1e-15);
+  EXPECT_LT(AngleDeg(tracker.Update(DownTilted(15.0))), 1e-15);
+  EXPECT_LT(AngleDeg(tracker.Update(DownTilted(0.0))), 1e-15);
+  EXPECT_EQ(tracker.off_run(), 0);
+  // The world tilted by 20 deg: every floor says so. The third in a row is
+  // taken, and each correction turns the next floor's world, until the
+  // tilt is within the deadband.
+  double world_tilt = 20.0;
+  EXPECT_LT(AngleDeg(tracker.Update(DownTilted(world_tilt))), 1e-15);
+  EXPECT_LT(AngleDeg(tracker.Update(DownTilted(world_tilt + 0.5))), 1e-15);
+  int corrections = 0;
+  for (int k = 0; k < 30; ++k) {
+    const SO3d correction = tracker.Update(DownTilted(world_tilt));
+    if (k == 0) {
+      EXPECT_NEAR(AngleDeg(correction), 0.3 * (world_tilt - 1.5), 1e-6);
+    }
+    if (AngleDeg(correction) > 0.0) ++corrections;
+    // About the tilt's own axis, back towards the reference.
+    EXPECT_LT(std::abs(correction.Log().y()) + std::abs(correction.Log().z()), 1e-12);
+    world_tilt += correction.Log().x() * 180.0 / M_PI;
+  }
+  EXPECT_GE(corrections, 5);
+  EXPECT_LE(std::abs(world_tilt), 1.51);  // Converging geometrically.
+  EXPECT_GT(std::abs(world_tilt), 1.0);  // The deadband is left.
+  // Beyond confirmed_max_deg nothing is taken, however often it repeats;
+  // 0 turns the confirmation off.
+  for (double limit : {30.0, 0.0}) {
+    FloorTiltOptions strict = options;
+    strict.confirmed_max_deg = limit;
+    FloorTiltTracker other(strict);
+    for (int k = 0; k < 5; ++k) other.Update(DownTilted(0.0));
+    const double off = limit > 0.0 ? 35.0 : 8.0;
+    for (int k = 0; k < 6; ++k) EXPECT_LT(AngleDeg(other.Update(DownTilted(off))), 1e-15);
+    EXPECT_EQ(other.off_run(), 6);
+  }
+  std::string why;
+  EXPECT_TRUE(options.Check(&why));
+  FloorTiltOptions bad = options;
+  bad.agree_deg = 0.0;
+  EXPECT_FALSE(bad.Check(&why));
+  EXPECT_NE(why.find("agree"), std::string::npos);
+  bad = options;
+  bad.max_deg = 1.0;
+  EXPECT_FALSE(bad.Check(&why));
+}
+
 TEST(GroundPlane, OptionsAreChecked) {
   GroundPlaneOptions options;
   std::string why;
