@@ -10,6 +10,7 @@
 #include <deque>
 #include <future>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "core/base/logging.h"
@@ -1104,6 +1105,7 @@ class EgomotionEstimator::Impl {
       if (found == keyframe_poses_.end()) continue;
       Sim3d& pose = found->second;
       pose = Sim3d(pose.scale(), rotation, pose.translation());
+      corrected_keyframes_.insert(id);
       if (active_.keyframe->id == id) active_.world_from_keyframe = pose;
       for (ActiveKeyframe& old : recent_) {
         if (old.keyframe->id == id) old.world_from_keyframe = pose;
@@ -1137,10 +1139,15 @@ class EgomotionEstimator::Impl {
     summary_.time_s["reinitialize"] += SecondsSince(start);
   }
 
-  // After loop closures: every frame's pose from its keyframe's final pose.
+  // After loop closures: the pose of every frame of a keyframe that rotation
+  // averaging corrected from that keyframe's final pose. The frames of the
+  // other keyframes keep theirs, with the corrections spread over them (the
+  // rotation check's and the floor's, SpreadCorrection), which recomposing
+  // from the keyframe would drop.
   void RecomposeFromKeyframes() {
     for (FrameEstimate& e : estimates_) {
       if (e.status != FrameStatus::kTracked && e.status != FrameStatus::kLost) continue;
+      if (corrected_keyframes_.count(e.keyframe_id) == 0) continue;
       const auto found = keyframe_poses_.find(e.keyframe_id);
       if (found == keyframe_poses_.end()) continue;
       e.world_from_cam = ComposePose(found->second, e.keyframe_from_cam);
@@ -1227,7 +1234,8 @@ class EgomotionEstimator::Impl {
   std::vector<double> reference_heights_;
   double reference_height_ = 0.0;
   FloorTiltTracker floor_tilt_;
-  int ground_off_run_ = 0;  // Floors in a row more than ground_max_log_ratio off.
+  std::set<int> corrected_keyframes_;  // By rotation averaging (ApplyCorrection).
+  int ground_off_run_ = 0;             // Floors in a row more than ground_max_log_ratio off.
   // The last rotation_check_span keyframes with their ORB features, oldest first.
   struct CheckedKeyframe {
     int id;
