@@ -16,6 +16,12 @@ function(egotask_set_options target)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    # GCC's flow analysis misreads the instrumented code at -O2 (false
+    # "may be used uninitialized" in std::variant moves); the warning is
+    # checked by the plain build.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
   endif()
   if(EGOTASK_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
