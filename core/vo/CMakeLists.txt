@@ -5,6 +5,7 @@ egotask_add_library(ego_vo
     depth_mapper.cc
     rotation_aligner.cc
     ground_plane.cc
+    manhattan.cc
   PUBLIC_DEPS
     ego_base
     ego_geometry
@@ -16,3 +17,4 @@ egotask_add_test(tracker_test SRCS tracker_test.cc DEPS ego_vo)
 egotask_add_test(depth_mapper_test SRCS depth_mapper_test.cc DEPS ego_vo)
 egotask_add_test(rotation_aligner_test SRCS rotation_aligner_test.cc DEPS ego_vo)
 egotask_add_test(ground_plane_test SRCS ground_plane_test.cc DEPS ego_vo)
+egotask_add_test(manhattan_test SRCS manhattan_test.cc DEPS ego_vo)
