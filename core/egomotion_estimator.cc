@@ -130,7 +130,7 @@ bool EgomotionOptions::Check(std::string* why) const {
   if (ground_scale &&
       (!ground.Check(why) || !(ground_scale_gain > 0.0 && ground_scale_gain <= 1.0) ||
        ground_reference_keyframes < 1 || !(ground_max_log_ratio > 0.0) ||
-       ground_confirm_keyframes < 1)) {
+       ground_confirm_keyframes < 1 || !(ground_scale_agree_log >= 0.0))) {
     if (why->empty() || why->rfind("ground", 0) != 0) {
       *why =
           "ground scale: gain in (0, 1], reference and confirm keyframes >= 1, a positive log "
@@ -139,6 +139,11 @@ bool EgomotionOptions::Check(std::string* why) const {
     return false;
   }
   if (ground_tilt && (!ground.Check(why) || !FloorTilt().Check(why))) return false;
+  if (!(rotation_prior_reject_deg >= 0.0)) {
+    *why = "rotation_prior_reject_deg must be >= 0";
+    return false;
+  }
+  if (manhattan && (!manhattan_lines.Check(why) || !manhattan_correction.Check(why))) return false;
   if (max_lost_frames < 1 || !(max_rotation_hypothesis_deg >= 0.0)) {
     *why = "max_lost_frames must be at least 1";
     return false;
@@ -153,7 +158,9 @@ std::string EgomotionSummary::BriefReport() const {
       << loops << " loops, " << rotation_corrections << " rotation corrections, "
       << rotation_checks_applied << " keyframe rotations from 2D (" << rotation_checks_vetoed
       << " vetoed), " << ground_scale_updates << " scales and " << ground_tilt_updates
-      << " tilts from the floor, " << breaks << " breaks (" << initialization << " start)";
+      << " tilts from the floor, " << manhattan_updates << " rotations from edges (of "
+      << manhattan_frames << " Manhattan frames), " << breaks << " breaks (" << initialization
+      << " start)";
   return out.str();
 }
 
@@ -166,7 +173,8 @@ class EgomotionEstimator::Impl {
         tracker_(options.tracker),
         mapper_(options.mapper),
         loop_closer_(options.loop, undistorter_.working_camera()),
-        floor_tilt_(options.FloorTilt()) {}
+        floor_tilt_(options.FloorTilt()),
+        manhattan_(options.manhattan_correction) {}
 
   ~Impl() { CompletePendingUpdate(); }
 
@@ -619,6 +627,18 @@ class EgomotionEstimator::Impl {
             break;
           }
         }
+        const double kept_deg =
+            AngularDistance(
+                (result.frame_from_keyframe * last_frame_from_keyframe_.inverse()).rotation(),
+                prior_motion->rotation()) *
+            180.0 / M_PI;
+        if (options_.rotation_prior_reject_deg > 0.0 &&
+            kept_deg > options_.rotation_prior_reject_deg) {
+          EGO_LOG(kDebug) << "frame " << index << ": tracked " << kept_deg
+                          << " deg off the prior, not taken";
+          tracked = false;
+          result.ok = false;
+        }
       }
     }
     if (!tracked) {
@@ -821,6 +841,12 @@ class EgomotionEstimator::Impl {
       world_from_new = Sim3d(world_from_new.scale(), *floor.tilt * world_from_new.rotation(),
                              world_from_new.translation());
     }
+    if (const std::optional<SO3d> turn =
+            CorrectionFromEdges(working, keyframe->id, world_from_new)) {
+      SpreadCorrection(active_.keyframe->frame_index, index, *turn);
+      world_from_new = Sim3d(world_from_new.scale(), *turn * world_from_new.rotation(),
+                             world_from_new.translation());
+    }
     // Mean inverse depth back to 1: depths scale by `mean`, so the keyframe's
     // unit is 1/mean of the old one in world terms.
     const double mean = keyframe->depth.MeanInverseDepth();
@@ -916,6 +942,36 @@ class EgomotionEstimator::Impl {
     }
   }
 
+  // The rotation correction of a new keyframe from its straight edges
+  // (EgomotionOptions::manhattan): none when they give no Manhattan frame,
+  // while the reference forms, or when it agrees with the estimate.
+  std::optional<SO3d> CorrectionFromEdges(const cv::Mat& working, int id,
+                                          const Sim3d& world_from_new) {
+    if (!options_.manhattan) return std::nullopt;
+    const Clock::time_point start = Clock::now();
+    const std::vector<LineObservation> lines =
+        DetectLines(working, working_camera(), options_.manhattan_lines);
+    const std::optional<ManhattanFit> fit = FitManhattanFrame(
+        lines, options_.manhattan_lines, options_.seed + static_cast<uint64_t>(id));
+    std::optional<SO3d> correction;
+    if (fit) {
+      ++summary_.manhattan_frames;
+      const SO3d turn = manhattan_.Update(world_from_new.rotation(), fit->cam_from_manhattan);
+      EGO_LOG(kDebug) << "edges of keyframe " << id << ": " << fit->lines_per_axis[0] << "/"
+                      << fit->lines_per_axis[1] << "/" << fit->lines_per_axis[2] << " of "
+                      << fit->lines << ", sigma " << fit->sigma_deg << " deg, "
+                      << manhattan_.last_angle_deg() << " deg off (" << manhattan_.off_run()
+                      << " in a row beyond the gate), correction "
+                      << turn.Log().norm() * 180.0 / M_PI << " deg";
+      if (turn.Log().norm() > 0.0) {
+        correction = turn;
+        ++summary_.manhattan_updates;
+      }
+    }
+    summary_.time_s["manhattan"] += SecondsSince(start);
+    return correction;
+  }
+
   struct FloorCorrection {
     double scale = 1.0;        // For the next keyframe's scale.
     std::optional<SO3d> tilt;  // For its world rotation (left).
@@ -966,11 +1022,22 @@ class EgomotionEstimator::Impl {
         // then the scale, not the floor, is what changed.
         const double log_ratio = std::log(reference_height_ / height);
         const double limit = options_.ground_max_log_ratio;
-        ground_off_run_ = std::abs(log_ratio) <= limit ? 0 : ground_off_run_ + 1;
+        // Beyond the limit, consecutive floors agree when each is within
+        // ground_scale_agree_log of the one before (as the factors applied
+        // since moved it): then the scale, not the floor, jumped, and the
+        // whole ratio is corrected, by the same gain.
+        const bool whole = options_.ground_scale_agree_log > 0.0;
+        const bool agrees = ground_off_run_ > 0 &&
+                            (!whole || std::abs(std::log(height / ground_last_off_height_)) <=
+                                           options_.ground_scale_agree_log);
+        ground_off_run_ = std::abs(log_ratio) <= limit ? 0 : (agrees ? ground_off_run_ + 1 : 1);
         if (ground_off_run_ == 0 || ground_off_run_ >= options_.ground_confirm_keyframes) {
-          factor = std::exp(options_.ground_scale_gain * std::clamp(log_ratio, -limit, limit));
+          const double taken =
+              ground_off_run_ == 0 || !whole ? std::clamp(log_ratio, -limit, limit) : log_ratio;
+          factor = std::exp(options_.ground_scale_gain * taken);
           ++summary_.ground_scale_updates;
         }
+        ground_last_off_height_ = height * factor;
         EGO_LOG(kDebug) << "floor of keyframe " << active_.keyframe->id << ": height " << height
                         << " (reference " << reference_height_ << "), " << plane->inliers << " of "
                         << plane->candidates << " points, scale factor " << factor;
@@ -1234,8 +1301,10 @@ class EgomotionEstimator::Impl {
   std::vector<double> reference_heights_;
   double reference_height_ = 0.0;
   FloorTiltTracker floor_tilt_;
-  std::set<int> corrected_keyframes_;  // By rotation averaging (ApplyCorrection).
-  int ground_off_run_ = 0;             // Floors in a row more than ground_max_log_ratio off.
+  ManhattanTracker manhattan_;
+  std::set<int> corrected_keyframes_;    // By rotation averaging (ApplyCorrection).
+  int ground_off_run_ = 0;               // Floors in a row more than ground_max_log_ratio off.
+  double ground_last_off_height_ = 1.0;  // The last one's, times the factor applied then.
   // The last rotation_check_span keyframes with their ORB features, oldest first.
   struct CheckedKeyframe {
     int id;

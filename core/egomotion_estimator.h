@@ -15,6 +15,7 @@
 #include "core/loop/local_loop_closer.h"
 #include "core/vo/depth_mapper.h"
 #include "core/vo/ground_plane.h"
+#include "core/vo/manhattan.h"
 #include "core/vo/rotation_aligner.h"
 #include "core/vo/tracker.h"
 
@@ -57,6 +58,11 @@ struct EgomotionOptions {
   bool use_rotation_prior = true;
   RotationAlignerOptions rotation_prior;
   double rotation_prior_check_deg = 2.0;  // Track from the prior too above this disagreement.
+  // A result still this far from the prior after that, when tracking from
+  // the prior failed, is not taken: the frame is lost (and interpolated).
+  // In the fastest blurred turns (5 deg a frame) the tracker can settle
+  // 10-15 deg off for a frame and throw the trajectory sideways; 0: off [deg].
+  double rotation_prior_reject_deg = 8.0;
   // Motion prior (CenterPrior): each frame's camera centre is expected where
   // the walk so far leads, the velocity constant in the keyframe's frame (not
   // the camera's: a head turn does not change where the body walks), with
@@ -112,10 +118,16 @@ struct EgomotionOptions {
   // and it is pulled back by at most ground_max_log_ratio a keyframe.
   bool ground_scale = true;
   GroundPlaneOptions ground;
-  double ground_scale_gain = 0.3;      // [1]
+  double ground_scale_gain = 0.5;      // [1]
   int ground_reference_keyframes = 5;  // [keyframes]
   double ground_max_log_ratio = 0.3;   // [1]
   int ground_confirm_keyframes = 3;    // [keyframes]
+  // Confirmed only when each is within this of the one before, as the
+  // factors applied since moved it; then the whole log ratio is corrected
+  // by ground_scale_gain (a fast turn in corridor_walk seed 1 shrank the
+  // scale tenfold, and clamped it took 25 keyframes to come back). 0: the
+  // clamped correction, without the agreement [1, log].
+  double ground_scale_agree_log = 0.15;
   // Tilt from the floor: the same floor's normal fixes the camera's pitch
   // and roll against gravity. The mean of the first
   // ground_reference_keyframes floor normals (in the world) is the
@@ -141,6 +153,17 @@ struct EgomotionOptions {
   // (FloorTiltTracker). 0 leaves them alone.
   double ground_tilt_agree_deg = 2.0;           // [deg]
   double ground_tilt_confirmed_max_deg = 30.0;  // [deg]
+  // Rotation from the straight edges of a Manhattan world (core/vo/
+  // manhattan.h): each new keyframe's edges give the three directions the
+  // scene is built along, as seen from the camera; against the frame of the
+  // first manhattan.reference_keyframes keyframes they measure the
+  // keyframe's world rotation, heading included, with no drift, and the
+  // keyframe (and the frames since the last one, by a growing part) turns
+  // manhattan.gain of the way to it beyond manhattan.deadband_deg. Keyframes
+  // without edges of two directions are left alone.
+  bool manhattan = true;
+  ManhattanOptions manhattan_lines;
+  ManhattanCorrectionOptions manhattan_correction;
   // Keyframes.
   int keyframe_interval = 10;       // Frames between keyframes, at most [frames].
   double keyframe_distance = 0.12;  // Or when |t| * mean inverse depth exceeds this [1].
@@ -214,6 +237,8 @@ struct EgomotionSummary {
   int rotation_checks_vetoed = 0;        // Replacements vetoed (matches, priors, triangle).
   int ground_scale_updates = 0;          // Keyframe scales pulled towards the floor height.
   int ground_tilt_updates = 0;           // Keyframe rotations tilted towards the floor's.
+  int manhattan_frames = 0;              // Keyframes whose edges gave a Manhattan frame.
+  int manhattan_updates = 0;             // Keyframe rotations turned towards it.
   double max_correction_deg = 0.0;       // Largest rotation change of a keyframe [deg].
   std::string initialization;            // "two-view" or "random" (of the first segment).
   std::map<std::string, double> time_s;  // Wall time per stage.

@@ -129,6 +129,9 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
   AddSwitch(app, "ground-tilt", &options->engine.ground_tilt,
             "Hold the camera's pitch and roll by the normal of the floor fitted to each "
             "keyframe's depth");
+  AddSwitch(app, "manhattan", &options->engine.manhattan,
+            "Hold the camera's rotation, heading included, by the three directions of the "
+            "straight edges of a built scene (corridors, rooms, streets), seen at each keyframe");
   // Ablations of the paper's contribution (section 4).
   AddSwitch(app, "loop-closure", &options->engine.loop.detect_loops,
             "Close short local loops and correct rotations by rotation averaging (off by "
