@@ -128,6 +128,13 @@ TEST(EgomotionTest, CorridorWalkIsTrackedWithoutBreaks) {
   ExpectAccurate(run);
   EXPECT_GE(run.summary.ground_scale_updates, (run.summary.keyframes - 5) / 2)
       << run.summary.BriefReport();
+  // The corridor's edges give a Manhattan frame at most keyframes
+  // (EgomotionOptions::manhattan); on a walk without blur the odometry
+  // agrees with it to within the deadband nearly everywhere.
+  EXPECT_GE(run.summary.manhattan_frames, run.summary.keyframes * 3 / 4)
+      << run.summary.BriefReport();
+  EXPECT_LE(run.summary.manhattan_updates, run.summary.keyframes / 4)
+      << run.summary.BriefReport();
 }
 
 // A few frames with nothing in them in mid-walk are lost, then found again
