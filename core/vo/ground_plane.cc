@@ -197,18 +197,9 @@ SO3d FloorTiltTracker::Update(const Eigen::Vector3d& floor_down) {
   }
   const double angle = AngleBetween(floor_down, reference_);
   last_angle_deg_ = angle / kRad;
-  double max_angle = options_.max_deg * kRad;
-  if (angle > max_angle) {
-    const bool agrees =
-        off_run_ > 0 && AngleBetween(floor_down, last_off_) <= options_.agree_deg * kRad;
-    off_run_ = agrees ? off_run_ + 1 : 1;
-    last_off_ = floor_down;
-    if (off_run_ >= options_.confirm_floors) {
-      max_angle = std::max(max_angle, options_.confirmed_max_deg * kRad);
-    }
-  } else {
-    off_run_ = 0;
-  }
+  const double max_angle =
+      gate_.Update(angle, AngleBetween(floor_down, last_off_) <= options_.agree_deg * kRad);
+  if (gate_.run() > 0) last_off_ = floor_down;
   const SO3d correction = FloorTiltCorrection(floor_down, reference_, options_.gain,
                                               options_.deadband_deg * kRad, max_angle);
   // The next floor is measured in the corrected world.

@@ -2,12 +2,14 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "core/camera/pinhole_camera.h"
 #include "core/geometry/so3.h"
+#include "core/vo/confirmation_gate.h"
 #include "core/vo/depth_map.h"
 
 namespace ego {
@@ -96,7 +98,10 @@ struct FloorTiltOptions {
 // angles up to confirmed_max_deg are corrected, by the same gain.
 class FloorTiltTracker {
  public:
-  explicit FloorTiltTracker(const FloorTiltOptions& options) : options_(options) {}
+  explicit FloorTiltTracker(const FloorTiltOptions& options)
+      : options_(options),
+        gate_(options.max_deg * M_PI / 180.0, options.confirm_floors,
+              options.confirmed_max_deg * M_PI / 180.0) {}
 
   // The world rotation for the next keyframe from the floor normal
   // `floor_down` (in the world, through the keyframe's estimated rotation;
@@ -106,13 +111,13 @@ class FloorTiltTracker {
   SO3d Update(const Eigen::Vector3d& floor_down);
 
   double last_angle_deg() const { return last_angle_deg_; }  // Of the last floor.
-  int off_run() const { return off_run_; }                   // Floors in a row beyond max_deg.
+  int off_run() const { return gate_.run(); }                // Floors in a row beyond max_deg.
 
  private:
   FloorTiltOptions options_;
   Eigen::Vector3d reference_ = Eigen::Vector3d::Zero();
   int reference_count_ = 0;
-  int off_run_ = 0;
+  ConfirmationGate gate_;
   Eigen::Vector3d last_off_ = Eigen::Vector3d::UnitY();  // The last floor beyond max_deg.
   double last_angle_deg_ = 0.0;
 };

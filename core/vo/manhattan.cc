@@ -259,18 +259,9 @@ SO3d ManhattanTracker::Update(const SO3d& world_from_cam, const SO3d& cam_from_m
   const Eigen::Vector3d log = error.Log();
   const double angle = log.norm();
   last_angle_deg_ = angle / kRad;
-  double max_angle = options_.max_deg * kRad;
-  if (angle > max_angle) {
-    const bool agrees =
-        off_run_ > 0 && (error * last_off_.inverse()).Log().norm() <= options_.agree_deg * kRad;
-    off_run_ = agrees ? off_run_ + 1 : 1;
-    last_off_ = error;
-    if (off_run_ >= options_.confirm_keyframes) {
-      max_angle = std::max(max_angle, options_.confirmed_max_deg * kRad);
-    }
-  } else {
-    off_run_ = 0;
-  }
+  const double max_angle =
+      gate_.Update(angle, (error * last_off_.inverse()).Log().norm() <= options_.agree_deg * kRad);
+  if (gate_.run() > 0) last_off_ = error;
   const double deadband = options_.deadband_deg * kRad;
   SO3d correction;
   if (angle > deadband && angle <= max_angle) {

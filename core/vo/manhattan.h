@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -25,6 +26,7 @@
 
 #include "core/camera/pinhole_camera.h"
 #include "core/geometry/so3.h"
+#include "core/vo/confirmation_gate.h"
 
 namespace ego {
 
@@ -118,7 +120,10 @@ struct ManhattanCorrectionOptions {
 // FloorTiltTracker).
 class ManhattanTracker {
  public:
-  explicit ManhattanTracker(const ManhattanCorrectionOptions& options) : options_(options) {}
+  explicit ManhattanTracker(const ManhattanCorrectionOptions& options)
+      : options_(options),
+        gate_(options.max_deg * M_PI / 180.0, options.confirm_keyframes,
+              options.confirmed_max_deg * M_PI / 180.0) {}
 
   // The world rotation (applied on the left) for a keyframe whose estimated
   // rotation is `world_from_cam` and whose edges gave `cam_from_manhattan`:
@@ -127,7 +132,7 @@ class ManhattanTracker {
 
   bool has_reference() const { return reference_count_ >= options_.reference_keyframes; }
   double last_angle_deg() const { return last_angle_deg_; }  // Of the last measurement.
-  int off_run() const { return off_run_; }
+  int off_run() const { return gate_.run(); }
 
  private:
   ManhattanCorrectionOptions options_;
@@ -135,7 +140,7 @@ class ManhattanTracker {
   Eigen::Matrix3d reference_sum_ = Eigen::Matrix3d::Zero();
   SO3d reference_;  // World from Manhattan.
   int reference_count_ = 0;
-  int off_run_ = 0;
+  ConfirmationGate gate_;
   SO3d last_off_;  // The estimate's error (world, left) of the last one beyond max_deg.
   double last_angle_deg_ = 0.0;
 };
