@@ -334,6 +334,10 @@ Json SummaryToJson(const TrajectorySummary& summary) {
                      {"edges", summary.loops->edges},
                      {"corrections", summary.loops->corrections}};
   }
+  if (!summary.corrections.empty()) {
+    json["corrections"] = Json::object();
+    for (const auto& [kind, count] : summary.corrections) json["corrections"][kind] = count;
+  }
   if (!summary.initialization.empty()) json["initialization"] = summary.initialization;
   json["source"] = summary.source;
   json["trajectory"] = summary.trajectory;
@@ -367,6 +371,18 @@ StatusOr<TrajectorySummary> SummaryFromJson(const std::string& path, const Json&
     if (!loops.is_object()) return DataLossError(path + ": \"loops\" is not an object");
     summary.loops = LoopSummary{loops.value("found", int64_t{0}), loops.value("edges", int64_t{0}),
                                 loops.value("corrections", int64_t{0})};
+  }
+  if (json.contains("corrections")) {
+    const Json& corrections = json.at("corrections");
+    if (!corrections.is_object()) {
+      return DataLossError(path + ": \"corrections\" is not an object");
+    }
+    for (const auto& [kind, count] : corrections.items()) {
+      if (!count.is_number_integer()) {
+        return DataLossError(path + ": \"corrections\" of \"" + kind + "\" is not a count");
+      }
+      summary.corrections[kind] = count.get<int64_t>();
+    }
   }
   summary.initialization = json.value("initialization", std::string());
   summary.source = json.at("source").get<std::string>();

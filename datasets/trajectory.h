@@ -137,6 +137,11 @@ struct TrajectorySummary {
   // Loop closures, when the engine reported them ("loops" in JSON; absent in
   // files written before loop closure, and then empty here).
   std::optional<LoopSummary> loops;
+  // Keyframes the engine corrected, by kind ("corrections" in JSON, written
+  // when not empty): "rotation_check" (rotation from the 2D estimate),
+  // "floor_scale", "floor_tilt", "manhattan_frames" (keyframes whose edges
+  // gave a Manhattan frame) and "manhattan_rotation".
+  std::map<std::string, int64_t> corrections;
   std::string initialization;  // How the engine started: "two-view" or "random".
   std::string source;          // The input the trajectory was computed from (video path).
   std::string trajectory;      // The TUM file this summary describes.

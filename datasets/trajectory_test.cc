@@ -501,6 +501,34 @@ TEST_F(TrajectoryTest, SummaryLoopsRoundTripAndMayBeAbsent) {
   }
 }
 
+TEST_F(TrajectoryTest, SummaryCorrectionsRoundTripAndMustBeCounts) {
+  TrajectorySummary summary = SummarizeTrajectory(TrajectoryWithStatuses());
+  summary.source = "walk.mp4";
+  summary.corrections = {{"floor_tilt", 4}, {"manhattan_rotation", 7}};
+  const std::string path = (dir_ / "corrections.summary.json").string();
+  ASSERT_TRUE(WriteTrajectorySummaryJson(path, summary).ok());
+  const nlohmann::json json = nlohmann::json::parse(ReadAll(path));
+  EXPECT_EQ(json["corrections"]["manhattan_rotation"], 7);
+  const StatusOr<TrajectorySummary> read = ReadTrajectorySummaryJson(path);
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  EXPECT_EQ(read->corrections, summary.corrections);
+
+  // None: not written, and read back as none.
+  summary.corrections.clear();
+  ASSERT_TRUE(WriteTrajectorySummaryJson(path, summary).ok());
+  EXPECT_FALSE(nlohmann::json::parse(ReadAll(path)).contains("corrections"));
+  const std::string head =
+      R"json({"format": "egotask.trajectory_summary/1", "frames": 1, "tracked": 1, )json"
+      R"json("interpolated": 0, "lost": 0, "keyframes": 1, "scale": "arbitrary (monocular)", )json"
+      R"json("duration_s": 0, "path_length": 0, "partial": false, "source": "v.mp4")json";
+  for (const char* bad : {R"(, "corrections": 3})", R"(, "corrections": {"floor_tilt": "x"}})",
+                          R"(, "corrections": {"floor_tilt": 1.5}})"}) {
+    const StatusOr<TrajectorySummary> wrong =
+        ReadTrajectorySummaryJson(Write("bad.json", head + bad));
+    EXPECT_EQ(wrong.status().code(), StatusCode::kDataLoss) << bad;
+  }
+}
+
 TEST_F(TrajectoryTest, SummaryReaderRejectsOtherFiles) {
   const StatusOr<TrajectorySummary> wrong_format =
       ReadTrajectorySummaryJson(Write("other.json", R"({"format": "egotask.segments/1"})"));

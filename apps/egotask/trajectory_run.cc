@@ -228,6 +228,11 @@ StatusOr<TrajectoryRun> ComputeTrajectory(const std::string& input,
     loops.corrections = run.engine.rotation_corrections;
     run.summary.loops = loops;
   }
+  run.summary.corrections = {{"rotation_check", run.engine.rotation_checks_applied},
+                             {"floor_scale", run.engine.ground_scale_updates},
+                             {"floor_tilt", run.engine.ground_tilt_updates},
+                             {"manhattan_frames", run.engine.manhattan_frames},
+                             {"manhattan_rotation", run.engine.manhattan_updates}};
   run.summary.timing_s = run.engine.time_s;
   run.summary.timing_s["wall"] = run.elapsed_s;
   return run;
