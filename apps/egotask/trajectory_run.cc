@@ -106,7 +106,8 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
       ->capture_default_str();
   app.add_option("--fps", options->source.fps, "Frame rate of an image folder [Hz]")
       ->capture_default_str();
-  app.add_option("--width", options->engine.undistort.working_width, "Working image width [px]")
+  app.add_option("--width", options->engine.undistort.working_width,
+                 "Working image width, at most the video's [px]")
       ->capture_default_str();
   app.add_option("--keyframe-interval", options->engine.keyframe_interval,
                  "Frames between keyframes at most")

@@ -48,7 +48,7 @@ StatusOr<Undistorter> Undistorter::Create(const CameraModel& source,
   std::string why;
   if (!options.Check(&why)) return InvalidArgumentError("undistortion options: " + why);
 
-  const int width = options.working_width;
+  const int width = std::min(options.working_width, source.width());
   const int height = std::max(1, static_cast<int>(std::lround(static_cast<double>(width) *
                                                               source.height() / source.width())));
 

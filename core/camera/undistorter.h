@@ -10,8 +10,10 @@
 namespace ego {
 
 struct UndistortOptions {
-  // Width of the working (undistorted) image in pixels; the height follows
-  // from the source's aspect ratio.
+  // Width of the working (undistorted) image in pixels, at most: a narrower
+  // source is worked on at its own width (resampling it larger adds no
+  // detail and costs time: 4.6 times the engine's time for 160x120 video).
+  // The height follows from the source's aspect ratio.
   int working_width = 640;
   // Upper bound on the working camera's horizontal field of view, degrees.
   // A pinhole image of a wide fisheye stretches its rim without bound

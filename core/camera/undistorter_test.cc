@@ -138,6 +138,21 @@ TEST(UndistorterTest, ResamplesTheImageThroughTheMaps) {
   EXPECT_LT(max_error, 0.2);
 }
 
+// A video narrower than the working width is worked on at its own size:
+// the same pinhole, the image copied, not resampled larger.
+TEST(UndistorterTest, KeepsASmallVideoAtItsOwnSize) {
+  const PinholeCamera pinhole(160, 120, 125.0, 125.0, 79.5, 59.5);
+  const Undistorter undistorter = *Undistorter::Create(CameraModel(pinhole), UndistortOptions{});
+  EXPECT_EQ(undistorter.working_camera().width(), 160);
+  EXPECT_EQ(undistorter.working_camera().height(), 120);
+  EXPECT_DOUBLE_EQ(undistorter.working_camera().fx(), 125.0);
+  cv::Mat image(120, 160, CV_8UC1);
+  cv::randu(image, 0, 256);
+  cv::Mat copy;
+  undistorter.Apply(image, &copy);
+  EXPECT_EQ(cv::norm(image, copy, cv::NORM_INF), 0.0);
+}
+
 TEST(UndistorterTest, KeepsANarrowPinholeAsItIs) {
   const PinholeCamera pinhole(640, 480, 500.0, 500.0, 319.5, 239.5);
   const Undistorter undistorter = *Undistorter::Create(CameraModel(pinhole), UndistortOptions{});
