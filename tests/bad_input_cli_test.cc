@@ -30,6 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 using ego::testing::CommandResult;
 using ego::testing::RunEgotask;
+using ego::testing::RunSynth;
 using ego::testing::TemporaryFolder;
 
 // Seconds a run may take before it counts as a hang (sanitizer builds are
@@ -123,9 +124,9 @@ class BadInputTest : public ::testing::Test {
     folder_ = new TemporaryFolder();
     ASSERT_EQ(std::system("ffmpeg -version >/dev/null 2>&1"), 0) << "ffmpeg is needed";
     const CommandResult synth =
-        RunEgotask("synth --scenario mixed_day --seed 2 --frames " + std::to_string(kBaseFrames) +
-                       " --size 160x120 --no-blur --quiet -o " + Quote(*folder_ / "base"),
-                   kTimeoutS);
+        RunSynth("--scenario mixed_day --seed 2 --frames " + std::to_string(kBaseFrames) +
+                     " --size 160x120 --no-blur --quiet",
+                 *folder_ / "base", kTimeoutS);
     ASSERT_EQ(synth.exit_code, 0) << synth.err;
   }
   static void TearDownTestSuite() {

@@ -14,6 +14,9 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <system_error>
+
+#include "tests/test_input.h"
 
 namespace ego::testing {
 
@@ -51,6 +54,36 @@ inline CommandResult RunEgotask(const std::string& arguments, int timeout_s = 0)
   result.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
   std::filesystem::remove(err_path);
   return result;
+}
+
+// Runs `egotask synth <arguments> -o <output>` to make a test's input video.
+// With a test cache (tests/test_input.h) the first run of these arguments
+// renders into the cache and every later one, in this process or another,
+// copies that folder to `output` instead (and reports exit code 0 with
+// nothing on stdout and stderr). Tests of `synth` itself call RunEgotask.
+inline CommandResult RunSynth(const std::string& arguments, const std::filesystem::path& output,
+                              int timeout_s = 0) {
+  auto render = [&](const std::filesystem::path& folder) {
+    return RunEgotask("synth " + arguments + " -o '" + folder.string() + "'", timeout_s);
+  };
+  if (TestCacheFolder().empty()) return render(output);
+  CommandResult rendered;
+  const TestInput input("synth " + arguments, [&](const std::filesystem::path& folder) {
+    rendered = render(folder / "out");
+    return rendered.exit_code == 0 ? std::string()
+                                   : "synth exited with " + std::to_string(rendered.exit_code);
+  });
+  if (!input.ok()) {
+    if (rendered.exit_code == 0) rendered = {1, "", input.error()};
+    return rendered;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(output, ec);
+  std::filesystem::copy(input.folder() / "out", output, std::filesystem::copy_options::recursive,
+                        ec);
+  if (ec)
+    return {1, "", "cannot copy the cached input to " + output.string() + ": " + ec.message()};
+  return {0, "", ""};
 }
 
 // A path under the shared data folder; empty when it is not there.

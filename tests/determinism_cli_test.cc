@@ -22,6 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ego::testing::RunEgotask;
+using ego::testing::RunSynth;
 using ego::testing::TemporaryFolder;
 
 std::string ReadText(const fs::path& path) {
@@ -74,9 +75,9 @@ class DeterminismTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     folder_ = new TemporaryFolder();
-    const auto synth = RunEgotask(
-        "synth --scenario mixed_day --seed 4 --frames 240 --size 320x240 --no-blur --quiet -o '" +
-        (*folder_ / "input") + "'");
+    const auto synth =
+        RunSynth("--scenario mixed_day --seed 4 --frames 240 --size 320x240 --no-blur --quiet",
+                 *folder_ / "input");
     ASSERT_EQ(synth.exit_code, 0) << synth.err;
   }
   static void TearDownTestSuite() {

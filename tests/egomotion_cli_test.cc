@@ -18,6 +18,7 @@ namespace ego {
 namespace {
 
 using testing::RunEgotask;
+using testing::RunSynth;
 using testing::SharedData;
 using testing::TemporaryFolder;
 
@@ -125,10 +126,8 @@ TEST(EgomotionCliTest, StandingDroneHardlyMoves) {
 // rotation; the rotation priors; the 2D triangle) must keep the tracked one.
 TEST(EgomotionCliTest, RotationCheckKeepsARightTrackedRotation) {
   TemporaryFolder folder;
-  const auto synth = RunEgotask(
-      "synth --scenario sharp_turns --seed 1 --frames 600 --no-blur "
-      "--quiet -o '" +
-      folder / "video" + "'");
+  const auto synth =
+      RunSynth("--scenario sharp_turns --seed 1 --frames 600 --no-blur --quiet", folder / "video");
   ASSERT_EQ(synth.exit_code, 0) << synth.err;
   const auto run = RunEgotask("egomotion '" + folder / "video/video.mp4" + "' -o '" +
                               folder / "traj.txt" + "' --no-progress");

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "datasets/synth/renderer.h"
 #include "datasets/synth/scenario.h"
 #include "tasks/eval/trajectory_metrics.h"
+#include "tests/test_input.h"
 
 namespace ego {
 namespace {
@@ -38,12 +41,18 @@ struct RunResult {
   EgomotionSummary summary;
 };
 
+// A yaw (time -> radians about the camera's y axis) added to a scenario's
+// head motion; the name stands for it in the test input's recipe.
+struct ExtraYaw {
+  std::string name;
+  std::function<double(double)> radians;
+};
+
 // Frames in [blank_begin, blank_end) are replaced by a black image (a hand
-// over the lens); `extra_yaw` (time -> radians about the camera's y axis) is
-// added to the scenario's head motion.
+// over the lens). The frames are rendered into a file first, once per tree
+// with a test cache (tests/test_input.h).
 RunResult RunScenario(const std::string& name, int frames, uint64_t seed, bool blur,
-                      int blank_begin = 0, int blank_end = 0,
-                      const std::function<double(double)>& extra_yaw = nullptr) {
+                      int blank_begin = 0, int blank_end = 0, const ExtraYaw& extra_yaw = {}) {
   synth::ScenarioOptions scenario_options;
   scenario_options.name = name;
   scenario_options.num_frames = frames;
@@ -58,28 +67,48 @@ RunResult RunScenario(const std::string& name, int frames, uint64_t seed, bool b
   render_options.motion_blur = blur;
   render_options.blur_samples = 3;
   render_options.seed = seed;
-  synth::Renderer renderer(scenario->world->scene, camera, render_options);
+  const synth::HeadTrajectory& path = scenario->trajectory;
+  const auto world_from_cam_at = [&](double time_s) {
+    synth::RigidPose pose = path.WorldFromCamAt(time_s);
+    if (extra_yaw.radians) {
+      pose.rotation =
+          pose.rotation *
+          Eigen::AngleAxisd(extra_yaw.radians(time_s), Eigen::Vector3d::UnitY()).toRotationMatrix();
+    }
+    return pose;
+  };
+
+  const std::string recipe = "egomotion_test frames: " + name + " seed " + std::to_string(seed) +
+                             ", " + std::to_string(frames) + " frames, 640x480 fisheye, " +
+                             (blur ? "blur 3" : "no blur") + ", noise, drift, textures 512, yaw " +
+                             (extra_yaw.radians ? extra_yaw.name : "none");
+  const size_t frame_bytes = static_cast<size_t>(camera.width) * static_cast<size_t>(camera.height);
+  const testing::TestInput input(recipe, [&](const std::filesystem::path& folder) {
+    synth::Renderer renderer(scenario->world->scene, camera, render_options);
+    std::ofstream out(folder / "frames.raw", std::ios::binary);
+    for (int i = 0; i < path.num_frames(); ++i) {
+      const synth::RenderedFrame frame =
+          renderer.RenderFrame(world_from_cam_at, path.FrameTime(i), i);
+      out.write(reinterpret_cast<const char*>(frame.image.data),
+                static_cast<std::streamsize>(frame_bytes));
+    }
+    return out.good() ? std::string() : std::string("cannot write the rendered frames");
+  });
+  EXPECT_TRUE(input.ok()) << input.error();
 
   EgomotionOptions options;
   StatusOr<std::unique_ptr<EgomotionEstimator>> estimator =
       EgomotionEstimator::Create(ToCameraModel(camera), options);
   EXPECT_TRUE(estimator.ok()) << estimator.status().message();
   std::vector<TimedPose> truth;
-  const synth::HeadTrajectory& path = scenario->trajectory;
+  std::ifstream in(input.folder() / "frames.raw", std::ios::binary);
+  cv::Mat image(camera.height, camera.width, CV_8UC1);
   for (int i = 0; i < path.num_frames(); ++i) {
     const double t = path.FrameTime(i);
-    const auto world_from_cam_at = [&](double time_s) {
-      synth::RigidPose pose = path.WorldFromCamAt(time_s);
-      if (extra_yaw) {
-        pose.rotation =
-            pose.rotation *
-            Eigen::AngleAxisd(extra_yaw(time_s), Eigen::Vector3d::UnitY()).toRotationMatrix();
-      }
-      return pose;
-    };
-    const synth::RenderedFrame frame = renderer.RenderFrame(world_from_cam_at, t, i);
+    in.read(reinterpret_cast<char*>(image.data), static_cast<std::streamsize>(frame_bytes));
+    EXPECT_TRUE(in.good()) << "frame " << i << " of " << recipe << " is missing";
     const bool blank = i >= blank_begin && i < blank_end;
-    (*estimator)->Process(blank ? cv::Mat::zeros(frame.image.size(), CV_8UC1) : frame.image, t, i);
+    (*estimator)->Process(blank ? cv::Mat::zeros(image.size(), CV_8UC1) : image.clone(), t, i);
     const synth::RigidPose pose = world_from_cam_at(t);
     truth.push_back({t, SE3d(pose.rotation, pose.translation)});
   }
@@ -133,8 +162,7 @@ TEST(EgomotionTest, CorridorWalkIsTrackedWithoutBreaks) {
   // agrees with it to within the deadband nearly everywhere.
   EXPECT_GE(run.summary.manhattan_frames, run.summary.keyframes * 3 / 4)
       << run.summary.BriefReport();
-  EXPECT_LE(run.summary.manhattan_updates, run.summary.keyframes / 4)
-      << run.summary.BriefReport();
+  EXPECT_LE(run.summary.manhattan_updates, run.summary.keyframes / 4) << run.summary.BriefReport();
 }
 
 // A few frames with nothing in them in mid-walk are lost, then found again
@@ -162,7 +190,8 @@ TEST(EgomotionTest, AGlanceBackUnderCoverIsRelocalised) {
     const auto smooth = [](double x) { return x * x * (3.0 - 2.0 * x); };
     return (smooth(up) - smooth(down)) * 60.0 * M_PI / 180.0;
   };
-  const RunResult run = RunScenario("street_walk", 120, 2, /*blur=*/false, 77, 83, glance);
+  const RunResult run =
+      RunScenario("street_walk", 120, 2, /*blur=*/false, 77, 83, {"glance 60 deg at 2 s", glance});
   SCOPED_TRACE(run.summary.BriefReport() + "; " + run.eval.BriefReport());
   EXPECT_EQ(run.summary.breaks, 0);
   EXPECT_GE(run.summary.relocalisations, 1);

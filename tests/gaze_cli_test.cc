@@ -19,6 +19,7 @@ namespace ego {
 namespace {
 
 using ego::testing::RunEgotask;
+using ego::testing::RunSynth;
 using ego::testing::TemporaryFolder;
 
 constexpr double kDeg = M_PI / 180.0;
@@ -154,10 +155,8 @@ TEST(GazeCliTest, ThumbnailsOfASyntheticFixationMarkTheTarget) {
   // which the fixating head keeps on the optical axis (the image centre).
   TemporaryFolder folder;
   const std::string synth = folder / "synth";
-  auto result = RunEgotask(
-      "synth --scenario mixed_day --seed 1 --frames 330 --size 160x120 "
-      "--no-blur -q -o '" +
-      synth + "'");
+  auto result =
+      RunSynth("--scenario mixed_day --seed 1 --frames 330 --size 160x120 --no-blur -q", synth);
   ASSERT_EQ(result.exit_code, 0) << result.err;
   result = RunEgotask("gaze '" + synth + "/video.mp4' --trajectory '" + synth +
                       "/groundtruth.txt' -o '" + folder / "fix.json" + "' --thumbnails '" +

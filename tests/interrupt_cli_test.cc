@@ -31,6 +31,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ego::testing::RunEgotask;
+using ego::testing::RunSynth;
 using ego::testing::TemporaryFolder;
 
 constexpr int kFrames = 900;
@@ -101,9 +102,9 @@ class InterruptTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     folder_ = new TemporaryFolder();
-    const auto synth =
-        RunEgotask("synth --scenario street_walk --frames " + std::to_string(kFrames) +
-                   " --size 320x240 --no-blur --quiet -o '" + (*folder_ / "walk") + "'");
+    const auto synth = RunSynth("--scenario street_walk --frames " + std::to_string(kFrames) +
+                                    " --size 320x240 --no-blur --quiet",
+                                *folder_ / "walk");
     ASSERT_EQ(synth.exit_code, 0) << synth.err;
   }
   static void TearDownTestSuite() {

@@ -39,6 +39,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ego::testing::RunEgotask;
+using ego::testing::RunSynth;
 using ego::testing::TemporaryFolder;
 
 constexpr int kWindowWidth = 1100;    // [px] The page's body is at most 1000 px wide.
@@ -327,9 +328,8 @@ class ReportBrowserTest : public ::testing::Test {
     const std::string chromedriver = FindOnPath({"chromedriver"});
     if (chromium.empty() || chromedriver.empty() || FindOnPath({"curl"}).empty()) return;
     folder_ = new TemporaryFolder();
-    const ego::testing::CommandResult synth =
-        RunEgotask("synth --scenario mixed_day --frames 150 --size 320x240 --no-blur --quiet -o '" +
-                   (*folder_ / "input") + "'");
+    const ego::testing::CommandResult synth = RunSynth(
+        "--scenario mixed_day --frames 150 --size 320x240 --no-blur --quiet", *folder_ / "input");
     ASSERT_EQ(synth.exit_code, 0) << synth.err;
     const ego::testing::CommandResult report =
         RunEgotask("report '" + (*folder_ / "input/video.mp4") + "' -o '" + Report().string() +

@@ -18,6 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ego::testing::RunEgotask;
+using ego::testing::RunSynth;
 using ego::testing::TemporaryFolder;
 
 std::string ReadText(const fs::path& path) {
@@ -35,9 +36,8 @@ class ReportCliTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     folder_ = new TemporaryFolder();
-    const ego::testing::CommandResult synth =
-        RunEgotask("synth --scenario mixed_day --frames 150 --size 320x240 --no-blur --quiet -o '" +
-                   (*folder_ / "input") + "'");
+    const ego::testing::CommandResult synth = RunSynth(
+        "--scenario mixed_day --frames 150 --size 320x240 --no-blur --quiet", *folder_ / "input");
     ASSERT_EQ(synth.exit_code, 0) << synth.err;
   }
   static void TearDownTestSuite() {

@@ -22,9 +22,9 @@ class FastForwardCliTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     folder_ = new TemporaryFolder();
-    const testing::CommandResult synth = RunEgotask(
-        "synth --scenario street_walk --seed 2 --frames 150 --size 320x240 --no-blur -q -o '" +
-        (*folder_ / "walk") + "'");
+    const testing::CommandResult synth = testing::RunSynth(
+        "--scenario street_walk --seed 2 --frames 150 --size 320x240 --no-blur -q",
+        *folder_ / "walk");
     ASSERT_EQ(synth.exit_code, 0) << synth.err;
   }
   static void TearDownTestSuite() {
