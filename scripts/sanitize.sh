@@ -48,6 +48,9 @@ case "$mode" in
     cmake --build "$BUILD_DIR" -j "$JOBS" --target egotask "${tests[@]}"
     export TSAN_OPTIONS="exitcode=88:halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
     export EGOTASK_TEST_TIME_SCALE=${EGOTASK_TEST_TIME_SCALE:-8}
+    # The report's determinism test runs --threads 1 only: nothing of ours
+    # runs concurrently there, and it is the longest under TSan.
+    export GTEST_FILTER=${GTEST_FILTER:--DeterminismTest.ReportGivesTheSameBytes}
     cd "$BUILD_DIR"
     ctest --output-on-failure -j "$JOBS" -R '^(vo/depth_mapper_test|tests/egomotion_test|tests/determinism_cli_test)$' "$@"
     ;;
