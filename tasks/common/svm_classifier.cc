@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +13,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace ego {
 namespace {
@@ -41,6 +45,83 @@ class TemporaryModelFile {
  private:
   std::string path_;
 };
+
+// The header of a libsvm model text (the lines before "SV") as libsvm's own
+// writer makes it: known keys, each with the right number of well-formed
+// numbers. libsvm's reader leaks what it allocated for the header when a
+// value does not parse (found by fuzz/model_fuzzer), so nothing it would
+// refuse gets to it.
+bool CheckModelHeader(const std::string& text, std::string* why) {
+  const auto number = [](const std::string& token, bool integer) {
+    if (token.empty()) return false;
+    char* end = nullptr;
+    errno = 0;
+    if (integer) {
+      const long value = std::strtol(token.c_str(), &end, 10);
+      return errno == 0 && *end == '\0' && value >= INT_MIN && value <= INT_MAX;
+    }
+    const double value = std::strtod(token.c_str(), &end);
+    return errno == 0 && *end == '\0' && std::isfinite(value);
+  };
+  std::istringstream lines(text);
+  std::string line;
+  int line_number = 0;
+  long classes = -1;
+  while (std::getline(lines, line)) {
+    ++line_number;
+    std::istringstream words(line);
+    std::string key;
+    if (!(words >> key)) continue;
+    if (key == "SV") return true;
+    std::vector<std::string> values;
+    for (std::string value; words >> value;) values.push_back(value);
+    const auto fail = [&](const std::string& what) {
+      *why = "line " + std::to_string(line_number) + " (" + key + "): " + what;
+      return false;
+    };
+    const auto numbers = [&](size_t count, bool integer) {
+      if (values.size() != count) {
+        return fail("expected " + std::to_string(count) + " values, found " +
+                    std::to_string(values.size()));
+      }
+      for (const std::string& value : values) {
+        if (!number(value, integer)) return fail("\"" + value + "\" is not a number");
+      }
+      return true;
+    };
+    const auto pairs = [&] { return static_cast<size_t>(classes * (classes - 1) / 2); };
+    bool ok = true;
+    if (key == "svm_type" || key == "kernel_type") {
+      static const std::vector<std::string> kSvmTypes = {"c_svc", "nu_svc", "one_class",
+                                                         "epsilon_svr", "nu_svr"};
+      static const std::vector<std::string> kKernels = {"linear", "polynomial", "rbf", "sigmoid",
+                                                        "precomputed"};
+      const std::vector<std::string>& known = key == "svm_type" ? kSvmTypes : kKernels;
+      ok = values.size() == 1 && std::find(known.begin(), known.end(), values[0]) != known.end();
+      if (!ok) return fail("unknown value");
+    } else if (key == "degree" || key == "total_sv") {
+      ok = numbers(1, true);
+    } else if (key == "gamma" || key == "coef0") {
+      ok = numbers(1, false);
+    } else if (key == "nr_class") {
+      ok = numbers(1, true);
+      if (ok) classes = std::strtol(values[0].c_str(), nullptr, 10);
+      if (ok && (classes < 1 || classes > 1000)) return fail("out of range");
+    } else if (key == "rho" || key == "probA" || key == "probB" || key == "label" ||
+               key == "nr_sv") {
+      if (classes < 1) return fail("comes before nr_class");
+      const bool per_class = key == "label" || key == "nr_sv";
+      ok = numbers(per_class ? static_cast<size_t>(classes) : pairs(), per_class);
+    } else if (key == "prob_density_marks") {
+      ok = numbers(values.size(), false);
+    } else {
+      return fail("unknown key");
+    }
+    if (!ok) return false;
+  }
+  *why = "no \"SV\" line";
+  return false;
+}
 
 svm_parameter MakeParameter(double c, double gamma, bool probability,
                             std::vector<int>* weight_labels, std::vector<double>* weights) {
@@ -298,6 +379,10 @@ StatusOr<SvmClassifier> SvmClassifier::FromParts(std::vector<double> mean,
     if (!std::isfinite(mean[k]) || !(stddev[k] > 0.0) || !std::isfinite(stddev[k])) {
       return DataLossError("svm: scaling values must be finite, stddev > 0");
     }
+  }
+  std::string why;
+  if (!CheckModelHeader(model_text, &why)) {
+    return DataLossError("svm: the libsvm model text does not load: " + why);
   }
   TemporaryModelFile file;
   if (file.path().empty()) return InternalError("svm: cannot create a temporary model file");

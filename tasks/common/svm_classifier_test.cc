@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 namespace ego {
 namespace {
@@ -100,6 +101,31 @@ TEST(SvmClassifier, RefusesBadTrainingDataAndBrokenModels) {
   nlohmann::json garbage = json;
   garbage["libsvm"] = "this is not a libsvm model";
   EXPECT_FALSE(SvmClassifier::FromJson(garbage).ok());
+  // A header value that does not parse (fuzz/model_fuzzer: libsvm's reader
+  // leaked its header arrays on it), a count that does not match nr_class,
+  // an unknown key: each refused with the line.
+  const std::string text = json["libsvm"].get<std::string>();
+  const auto with_line = [&](const std::string& key, const std::string& line) {
+    nlohmann::json broken = json;
+    std::string changed;
+    std::istringstream lines(text);
+    for (std::string l; std::getline(lines, l);) {
+      changed += (l.rfind(key + " ", 0) == 0 ? line : l) + "\n";
+    }
+    broken["libsvm"] = changed;
+    return broken;
+  };
+  for (const auto& [key, line] :
+       std::vector<std::pair<std::string, std::string>>{{"rho", "rho -4.19962t4491149559"},
+                                                        {"rho", "rho 1 2"},
+                                                        {"gamma", "gamma nan"},
+                                                        {"nr_class", "nr_class 2\nweights 1 2"},
+                                                        {"svm_type", "svm_type big_svc"}}) {
+    const StatusOr<SvmClassifier> broken = SvmClassifier::FromJson(with_line(key, line));
+    ASSERT_FALSE(broken.ok()) << line;
+    EXPECT_NE(broken.status().message().find("line "), std::string::npos)
+        << broken.status().message();
+  }
   nlohmann::json short_scaling = json;
   short_scaling["scaling"]["mean"] = {0.0};
   short_scaling["scaling"]["stddev"] = {1.0};
