@@ -2,7 +2,7 @@
 #
 #   egotask_add_library(NAME SRCS a.cc b.cc [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 #   egotask_add_executable(NAME SRCS ... [DEPS ...])
-#   egotask_add_test(NAME SRCS ... [DEPS ...] [LABELS ...] [TIMEOUT s])
+#   egotask_add_test(NAME SRCS ... [DEPS ...] [LABELS ...] [TIMEOUT s] [COST s])
 #
 # Tests are named "<folder>/<name>" in ctest, e.g. "geometry/se3_test".
 
@@ -52,7 +52,7 @@ function(egotask_add_test name)
   if(NOT EGOTASK_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SRCS;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;COST" "SRCS;DEPS;LABELS" ${ARGN})
   get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   set(target ${folder}_${name})
   add_executable(${target} ${ARG_SRCS})
@@ -71,4 +71,10 @@ function(egotask_add_test name)
   set_tests_properties(${folder}/${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT}
     ENVIRONMENT "EGOTASK_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data;EGOTASK_BIN=$<TARGET_FILE:egotask>"
     LABELS "${ARG_LABELS}")
+  # ctest -j starts the costliest tests first: with no timings of an earlier
+  # run (a clean build folder) the longest would otherwise start last and
+  # run alone at the end.
+  if(ARG_COST)
+    set_tests_properties(${folder}/${name} PROPERTIES COST ${ARG_COST})
+  endif()
 endfunction()

@@ -5,6 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${EGOTASK_BUILD_DIR:-build}
 JOBS=${EGOTASK_JOBS:-2}
+# ccache keys on paths relative to the checkout: a clone elsewhere hits too.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
 if [ ! -f "$BUILD_DIR/build.ninja" ] || [ "$#" -gt 0 ]; then
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@"
 fi

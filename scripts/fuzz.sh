@@ -14,6 +14,8 @@
 # without them it says so and exits 0 when EGOTASK_FUZZ_OPTIONAL=1 (CI), else 1.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache keys on paths relative to the checkout: a clone elsewhere hits too.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
 SECONDS_EACH=${1:-60}
 shift || true
 TARGETS=("$@")

@@ -48,9 +48,12 @@ case "$mode" in
     cmake --build "$BUILD_DIR" -j "$JOBS" --target egotask "${tests[@]}"
     export TSAN_OPTIONS="exitcode=88:halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
     export EGOTASK_TEST_TIME_SCALE=${EGOTASK_TEST_TIME_SCALE:-8}
-    # The report's determinism test runs --threads 1 only: nothing of ours
-    # runs concurrently there, and it is the longest under TSan.
-    export GTEST_FILTER=${GTEST_FILTER:--DeterminismTest.ReportGivesTheSameBytes}
+    # Left out, as the longest under TSan with nothing more to show: the
+    # report's determinism test (--threads 1 only: nothing of ours runs
+    # concurrently) and three of egomotion_test's five walks (the same
+    # tracker-and-mapper interplay as the street walk kept; the glance keeps
+    # relocalisation against older keyframes).
+    export GTEST_FILTER=${GTEST_FILTER:--DeterminismTest.ReportGivesTheSameBytes:EgomotionTest.StreetWalkWithBlurIsTrackedWithoutBreaks:EgomotionTest.CorridorWalkIsTrackedWithoutBreaks:EgomotionTest.ABlankStretchIsBridgedWithoutABreak}
     cd "$BUILD_DIR"
     ctest --output-on-failure -j "$JOBS" -R '^(vo/depth_mapper_test|tests/egomotion_test|tests/determinism_cli_test)$' "$@"
     ;;

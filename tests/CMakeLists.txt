@@ -1,8 +1,12 @@
 # End-to-end tests of the egotask command.
 egotask_add_test(probe_test SRCS probe_test.cc DEPS nlohmann_json::nlohmann_json)
-egotask_add_test(egomotion_test SRCS egomotion_test.cc DEPS ego_egomotion ego_synth ego_eval TIMEOUT 600)
-egotask_add_test(egomotion_cli_test SRCS egomotion_cli_test.cc DEPS ego_datasets nlohmann_json::nlohmann_json)
-egotask_add_test(synth_test SRCS synth_test.cc DEPS ego_datasets ego_synth nlohmann_json::nlohmann_json TIMEOUT 600)
+# COST: seconds in the plain build, roughly (the order ctest -j starts them in).
+egotask_add_test(egomotion_test SRCS egomotion_test.cc DEPS ego_egomotion ego_synth ego_eval TIMEOUT 600
+                 COST 75)
+egotask_add_test(egomotion_cli_test SRCS egomotion_cli_test.cc DEPS ego_datasets nlohmann_json::nlohmann_json
+                 COST 70)
+egotask_add_test(synth_test SRCS synth_test.cc DEPS ego_datasets ego_synth nlohmann_json::nlohmann_json TIMEOUT 600
+                 COST 35)
 egotask_add_test(gaze_cli_test SRCS gaze_cli_test.cc DEPS ego_datasets)
 egotask_add_test(report_cli_test SRCS report_cli_test.cc DEPS nlohmann_json::nlohmann_json TIMEOUT 300)
 # The report page in headless Chromium (scripts/setup.sh installs it): a screenshot test.
@@ -12,15 +16,15 @@ egotask_add_test(report_browser_test SRCS report_browser_test.cc DEPS ego_datase
 egotask_add_executable(pairwise_rotation_real_bench SRCS pairwise_rotation_real_bench.cc
   DEPS ego_loop ego_datasets CLI11::CLI11)
 egotask_add_test(bad_input_cli_test SRCS bad_input_cli_test.cc
-                 DEPS ego_datasets nlohmann_json::nlohmann_json TIMEOUT 900)
+                 DEPS ego_datasets nlohmann_json::nlohmann_json TIMEOUT 900 COST 150)
 if(TARGET tests_bad_input_cli_test)
   target_compile_definitions(tests_bad_input_cli_test PRIVATE
                              EGOTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 egotask_add_test(interrupt_cli_test SRCS interrupt_cli_test.cc
-                 DEPS ego_datasets nlohmann_json::nlohmann_json TIMEOUT 600)
+                 DEPS ego_datasets nlohmann_json::nlohmann_json TIMEOUT 600 COST 40)
 egotask_add_test(determinism_cli_test SRCS determinism_cli_test.cc
-                 DEPS nlohmann_json::nlohmann_json TIMEOUT 600)
+                 DEPS nlohmann_json::nlohmann_json TIMEOUT 600 COST 35)
 
 # GCC 12's -Wmaybe-uninitialized gives false positives inside libstdc++'s
 # std::regex (its std::function states) under ASan/UBSan instrumentation.
