@@ -2,7 +2,8 @@
 # Sanitizer runs of the test suite (docs/reliability.md has the results):
 #
 #   scripts/sanitize.sh asan   # ASan + UBSan build in build-asan/, the whole suite
-#                              # except the tests labelled "slow" (too slow there)
+#                              # (.ci/run runs both; with $EGOTASK_TEST_CACHE the
+#                              # tests read the inputs a plain run rendered)
 #   scripts/sanitize.sh tsan   # ThreadSanitizer build in build-tsan/, the engine's
 #                              # threaded tests (mapping worker, row stripes, --threads 2)
 #
