@@ -138,15 +138,14 @@ TEST(UndistorterTest, ResamplesTheImageThroughTheMaps) {
   EXPECT_LT(max_error, 0.2);
 }
 
-// A video narrower than the working width is worked on at its own size:
-// the same pinhole, the image copied, not resampled larger.
-TEST(UndistorterTest, KeepsASmallVideoAtItsOwnSize) {
-  const PinholeCamera pinhole(160, 120, 125.0, 125.0, 79.5, 59.5);
+// A pinhole source whose field of view is inside the cap is worked on as it
+// is: the same camera, the image copied, not resampled.
+void ExpectKeptAsItIs(const PinholeCamera& pinhole) {
   const Undistorter undistorter = *Undistorter::Create(CameraModel(pinhole), UndistortOptions{});
-  EXPECT_EQ(undistorter.working_camera().width(), 160);
-  EXPECT_EQ(undistorter.working_camera().height(), 120);
-  EXPECT_DOUBLE_EQ(undistorter.working_camera().fx(), 125.0);
-  cv::Mat image(120, 160, CV_8UC1);
+  EXPECT_EQ(undistorter.working_camera().width(), pinhole.width());
+  EXPECT_EQ(undistorter.working_camera().height(), pinhole.height());
+  EXPECT_DOUBLE_EQ(undistorter.working_camera().fx(), pinhole.fx());
+  cv::Mat image(pinhole.height(), pinhole.width(), CV_8UC1);
   cv::randu(image, 0, 256);
   cv::Mat copy;
   undistorter.Apply(image, &copy);
@@ -154,15 +153,13 @@ TEST(UndistorterTest, KeepsASmallVideoAtItsOwnSize) {
 }
 
 TEST(UndistorterTest, KeepsANarrowPinholeAsItIs) {
-  const PinholeCamera pinhole(640, 480, 500.0, 500.0, 319.5, 239.5);
-  const Undistorter undistorter = *Undistorter::Create(CameraModel(pinhole), UndistortOptions{});
-  EXPECT_DOUBLE_EQ(undistorter.working_camera().fx(), 500.0);
-  EXPECT_EQ(undistorter.working_camera().height(), 480);
-  cv::Mat image(480, 640, CV_8UC1);
-  cv::randu(image, 0, 256);
-  cv::Mat copy;
-  undistorter.Apply(image, &copy);
-  EXPECT_EQ(cv::norm(image, copy, cv::NORM_INF), 0.0);
+  ExpectKeptAsItIs(PinholeCamera(640, 480, 500.0, 500.0, 319.5, 239.5));
+}
+
+// A video narrower than the working width is worked on at its own size,
+// not resampled larger.
+TEST(UndistorterTest, KeepsASmallVideoAtItsOwnSize) {
+  ExpectKeptAsItIs(PinholeCamera(160, 120, 125.0, 125.0, 79.5, 59.5));
 }
 
 TEST(UndistorterTest, RejectsBadOptions) {
