@@ -114,7 +114,10 @@ StatusOr<Labels> ReadLabelsJson(const std::string& path) {
   } catch (const json::exception& e) {
     return Bad(path, std::string("not valid JSON (") + e.what() + ")");
   }
-  if (!document.is_object() || document.value("format", "") != Labels::kFormat) {
+  // A "format" that is not a string is no labels file either (json::value
+  // would throw on it: found by fuzz/labels_fuzzer).
+  if (!document.is_object() || !document.contains("format") || !document["format"].is_string() ||
+      document["format"].get<std::string>() != Labels::kFormat) {
     return Bad(path,
                std::string("not a labels file (expected \"format\": \"") + Labels::kFormat + "\")");
   }

@@ -61,6 +61,11 @@ TEST_F(LabelsTest, WrongFilesAreClearErrors) {
   auto wrong = ReadLabelsJson(Path("other.json"));
   ASSERT_FALSE(wrong.ok());
   EXPECT_NE(wrong.status().message().find("not a labels file"), std::string::npos);
+  // fuzz/labels_fuzzer: a "format" that is not a string threw out of the reader.
+  std::ofstream(Path("array_format.json")) << R"({"format":["egotask.labels/1"],"frames":[]})";
+  auto array_format = ReadLabelsJson(Path("array_format.json"));
+  ASSERT_FALSE(array_format.ok());
+  EXPECT_NE(array_format.status().message().find("not a labels file"), std::string::npos);
   std::ofstream(Path("broken.json")) << "{\"format\": ";
   EXPECT_EQ(ReadLabelsJson(Path("broken.json")).status().code(), StatusCode::kDataLoss);
   EXPECT_EQ(ReadLabelsJson(Path("missing.json")).status().code(), StatusCode::kNotFound);
