@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/atomic_file.h"
+#include "datasets/json_format.h"
 
 namespace ego {
 namespace {
@@ -114,10 +115,7 @@ StatusOr<Labels> ReadLabelsJson(const std::string& path) {
   } catch (const json::exception& e) {
     return Bad(path, std::string("not valid JSON (") + e.what() + ")");
   }
-  // A "format" that is not a string is no labels file either (json::value
-  // would throw on it: found by fuzz/labels_fuzzer).
-  if (!document.is_object() || !document.contains("format") || !document["format"].is_string() ||
-      document["format"].get<std::string>() != Labels::kFormat) {
+  if (JsonFormat(document) != Labels::kFormat) {
     return Bad(path,
                std::string("not a labels file (expected \"format\": \"") + Labels::kFormat + "\")");
   }

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/atomic_file.h"
+#include "datasets/json_format.h"
 
 namespace ego {
 namespace {
@@ -20,10 +21,7 @@ StatusOr<json> ReadDocument(const std::string& path, const std::vector<std::stri
   } catch (const json::exception& e) {
     return DataLossError(path + ": not valid JSON (" + e.what() + ")");
   }
-  const std::string format =
-      document.is_object() && document.contains("format") && document["format"].is_string()
-          ? document["format"].get<std::string>()
-          : "";
+  const std::string format = JsonFormat(document);
   for (const std::string& f : formats) {
     if (format == f) return document;
   }

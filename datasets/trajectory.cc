@@ -16,6 +16,7 @@
 
 #include "core/base/logging.h"
 #include "datasets/atomic_file.h"
+#include "datasets/json_format.h"
 
 namespace ego {
 namespace {
@@ -578,7 +579,7 @@ StatusOr<TrajectorySummary> ReadTrajectorySummaryJson(const std::string& path) {
   if (json.is_discarded() || !json.is_object()) {
     return DataLossError(path + ": not a JSON object");
   }
-  const std::string format = json.value("format", std::string());
+  const std::string format = JsonFormat(json);
   if (format != TrajectorySummary::kFormat) {
     return DataLossError(path + ": format is \"" + format + "\", expected \"" +
                          TrajectorySummary::kFormat + "\"");

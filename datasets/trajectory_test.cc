@@ -539,6 +539,13 @@ TEST_F(TrajectoryTest, SummaryReaderRejectsOtherFiles) {
       Write("type.json", R"({"format": "egotask.trajectory_summary/1", "frames": "five"})"));
   EXPECT_EQ(wrong_type.status().code(), StatusCode::kDataLoss);
   EXPECT_NE(wrong_type.status().message().find("type.json"), std::string::npos);
+  // A "format" that is not a string (found by fuzz/trajectory_fuzzer: it was
+  // thrown, not returned).
+  for (const char* format : {"0", "2", "[1]", "null", "{}"}) {
+    const StatusOr<TrajectorySummary> not_a_string = ReadTrajectorySummaryJson(
+        Write("format.json", std::string(R"({"format": )") + format + R"(, "frames": 2})"));
+    EXPECT_EQ(not_a_string.status().code(), StatusCode::kDataLoss) << format;
+  }
 }
 
 TEST_F(TrajectoryTest, SidecarMergesBackIntoATumTrajectory) {

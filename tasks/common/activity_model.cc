@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "datasets/atomic_file.h"
+#include "datasets/json_format.h"
 
 namespace ego {
 namespace {
@@ -163,8 +164,7 @@ json ActivityModelToJson(const ActivityModel& model) {
 StatusOr<ActivityModel> ActivityModelFromJson(const json& document, const std::string& source,
                                               std::optional<ActivityTask> expected_task) {
   if (!document.is_object()) return Bad(source, "not an activity model (expected a JSON object)");
-  if (!document.contains("format") || !document["format"].is_string() ||
-      document["format"].get<std::string>() != ActivityModel::kFormat) {
+  if (JsonFormat(document) != ActivityModel::kFormat) {
     return Bad(source, std::string("not an activity model (format must be '") +
                            ActivityModel::kFormat + "')");
   }
