@@ -10,6 +10,10 @@
 #   scripts/fuzz.sh 5               # 5 s each (CI)
 #   scripts/fuzz.sh 600 video       # one target for 10 minutes
 #
+# EGOTASK_FUZZ_SEED=N fixes libFuzzer's seed (CI sets 1, so that a CI run
+# explores the same inputs each time and a crash it finds is found again);
+# unset, each run draws a new seed and explores further.
+#
 # Needs clang++ and its libFuzzer runtime (Debian: clang, libclang-rt-14-dev);
 # without them it says so and exits 0 when EGOTASK_FUZZ_OPTIONAL=1 (CI), else 1.
 set -euo pipefail
@@ -89,6 +93,8 @@ if [ ! -f "$seeds/.done" ]; then
   touch "$seeds/.done"
 fi
 
+seed_arg=()
+if [ -n "${EGOTASK_FUZZ_SEED:-}" ]; then seed_arg=(-seed="$EGOTASK_FUZZ_SEED"); fi
 status=0
 summary=()
 for target in "${TARGETS[@]}"; do
@@ -99,7 +105,7 @@ for target in "${TARGETS[@]}"; do
   echo "fuzz.sh: $target for $SECONDS_EACH s"
   if ! ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 \
       "$BUILD_DIR/bin/${target}_fuzzer" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=65536 -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" "$seeds/$target" \
+      -max_len=65536 -print_final_stats=1 -artifact_prefix="$crashes/" "${seed_arg[@]}" "$corpus" "$seeds/$target" \
       >"$log" 2>&1; then
     echo "fuzz.sh: $target FAILED; see $log and $crashes/"
     grep -m3 -E "ERROR|SUMMARY|Test unit written" "$log" || true
