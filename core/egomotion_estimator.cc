@@ -836,13 +836,16 @@ class EgomotionEstimator::Impl {
     CheckKeyframeRotation(working, keyframe->id, index, &world_from_new);
     const FloorCorrection floor = CorrectionFromFloor();
     world_from_new.set_scale(world_from_new.scale() * floor.scale);
+    bool absolutely_corrected = false;
     if (floor.tilt) {
+      absolutely_corrected = true;
       SpreadCorrection(active_.keyframe->frame_index, index, *floor.tilt);
       world_from_new = Sim3d(world_from_new.scale(), *floor.tilt * world_from_new.rotation(),
                              world_from_new.translation());
     }
     if (const std::optional<SO3d> turn =
             CorrectionFromEdges(working, keyframe->id, world_from_new)) {
+      absolutely_corrected = true;
       SpreadCorrection(active_.keyframe->frame_index, index, *turn);
       world_from_new = Sim3d(world_from_new.scale(), *turn * world_from_new.rotation(),
                              world_from_new.translation());
@@ -882,7 +885,7 @@ class EgomotionEstimator::Impl {
     };
     const std::optional<LocalLoopCloser::Correction> correction = loop_closer_.AddKeyframe(
         active_.keyframe->id, timestamp_s, working, active_.keyframe->histogram,
-        world_from_new.rotation(), parent_id, measure_loop);
+        world_from_new.rotation(), parent_id, measure_loop, absolutely_corrected);
     if (correction) {
       ApplyCorrection(*correction);
       if (options_.reinitialize) Reinitialize(*pyramid, parent_id, frame_from_keyframe);
@@ -924,8 +927,31 @@ class EgomotionEstimator::Impl {
          result.residual_rms > options_.reacquire_residual_factor * typical_residual_)) {
       return std::nullopt;
     }
-    return LocalLoopCloser::Measurement{result.frame_from_keyframe.rotation(),
-                                        options_.loop.direct_loop_sigma_deg};
+    // And back: the old keyframe's image against the new keyframe's depth.
+    // A loop whose two directions disagree converged wrongly in one of them
+    // (1-5 deg off in a tenth of the loops on sharp_turns, with a residual
+    // as low as the good ones'); one that agrees is their mean.
+    SO3d new_from_old = result.frame_from_keyframe.rotation();
+    if (options_.loop.max_loop_asymmetry_deg > 0.0 && old->pyramid != nullptr) {
+      const Clock::time_point back_start = Clock::now();
+      const AffineBrightness back_brightness{1.0 / result.brightness_a,
+                                             -result.brightness_b / result.brightness_a};
+      const TrackingResult back = tracker_.Track(
+          *active_.keyframe, *old->pyramid, result.frame_from_keyframe.inverse(), back_brightness);
+      summary_.time_s["loop_track"] += SecondsSince(back_start);
+      if (!back.ok) return std::nullopt;
+      const SO3d back_new_from_old = back.frame_from_keyframe.rotation().inverse();
+      const double asymmetry_deg = AngularDistance(new_from_old, back_new_from_old) * 180.0 / M_PI;
+      EGO_LOG(kDebug) << "loop " << old_id << " -> " << active_.keyframe->id << ": back "
+                      << asymmetry_deg << " deg from forth";
+      if (asymmetry_deg > options_.loop.max_loop_asymmetry_deg) return std::nullopt;
+      new_from_old =
+          new_from_old * SO3d::Exp(0.5 * (new_from_old.inverse() * back_new_from_old).Log());
+    }
+    const double view_angle_deg = old_from_new.rotation().Log().norm() * 180.0 / M_PI;
+    return LocalLoopCloser::Measurement{
+        new_from_old, std::hypot(options_.loop.direct_loop_sigma_deg,
+                                 options_.loop.direct_loop_sigma_per_deg * view_angle_deg)};
   }
 
   // The frames after keyframe frame `from` and before the new keyframe at

@@ -35,8 +35,14 @@ bool LoopClosureOptions::Check(std::string* why) const {
     *why = "loop closure: view angle and histogram distance must be positive, candidates >= 0";
     return false;
   }
-  if (!(max_disagreement_deg > 0.0) || !(odometry_sigma_deg >= 0.0) || !(min_2d_sigma_deg > 0.0)) {
-    *why = "loop closure: disagreement and 2D sigma must be positive, odometry sigma >= 0";
+  if (!(max_disagreement_deg > 0.0) || !(odometry_sigma_deg >= 0.0) ||
+      !(odometry_sigma_per_deg >= 0.0) || !(fast_turn_sigma_per_deg >= 0.0) ||
+      !(fast_turn_deg_per_s > 0.0) || !(min_2d_sigma_deg > 0.0) || !(direct_loop_sigma_deg > 0.0) ||
+      !(direct_loop_sigma_per_deg >= 0.0) || !(max_loop_sigmas > 0.0) ||
+      !(min_chain_to_loop_variance >= 0.0)) {
+    *why =
+        "loop closure: disagreement, loop sigmas and 2D sigma must be positive, odometry sigmas "
+        "and the variance ratio >= 0";
     return false;
   }
   return pairwise.Check(why) && averaging.Check(why);
@@ -50,14 +56,18 @@ void LocalLoopCloser::Reset() {
   edges_.clear();
 }
 
-int LocalLoopCloser::ChainLength(int old_id) const {
-  int length = 1;  // To the keyframe being added.
+double LocalLoopCloser::ChainVariance(int old_id, double new_chain_variance) const {
+  const Node* old = Find(old_id);
+  return old == nullptr ? new_chain_variance : new_chain_variance - old->chain_variance;
+}
+
+bool LocalLoopCloser::ChainHasAbsoluteCorrection(int old_id) const {
   bool after = false;
   for (const Node& node : nodes_) {
-    if (after) ++length;
+    if (after && node.absolutely_corrected) return true;
     if (node.id == old_id) after = true;
   }
-  return length;
+  return false;
 }
 
 const LocalLoopCloser::Node* LocalLoopCloser::Find(int id) const {
@@ -95,8 +105,8 @@ std::optional<SO3d> LocalLoopCloser::Measure(const Node& from, const Node& to, d
 
 std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
     int id, double timestamp_s, const cv::Mat& image, const IntensityHistogram& histogram,
-    const SO3d& world_from_keyframe, std::optional<int> parent_id,
-    const LoopMeasurer& measure_loop) {
+    const SO3d& world_from_keyframe, std::optional<int> parent_id, const LoopMeasurer& measure_loop,
+    bool absolutely_corrected) {
   const auto start = std::chrono::steady_clock::now();
   ++stats_.keyframes;
   if (!parent_id || Find(*parent_id) == nullptr) Reset();
@@ -114,6 +124,7 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
   if (parent == nullptr) Reset();
 
   Node node{id, timestamp_s, {}, histogram, world_from_keyframe};
+  node.absolutely_corrected = absolutely_corrected;
   // Averaging runs when a loop closes: without either, 2D rotations are not needed.
   const bool measure = options_.detect_loops && options_.average_rotations;
   const bool use_2d = measure && (options_.loop_2d || options_.consecutive_edges);
@@ -121,8 +132,16 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
   if (parent != nullptr) {
     // The odometry's relative rotation, always; the 2D one when it agrees.
     const SO3d odometry = node.world_from_keyframe.inverse() * parent->world_from_keyframe;
+    const double angle_deg = odometry.Log().norm() / kDegree;
+    const double seconds = timestamp_s - parent->timestamp_s;
+    const bool fast = seconds > 0.0 && angle_deg > options_.fast_turn_deg_per_s * seconds;
+    const double turn_sigma_deg =
+        (fast ? options_.fast_turn_sigma_per_deg : options_.odometry_sigma_per_deg) * angle_deg;
+    const double variance =
+        options_.odometry_sigma_deg * options_.odometry_sigma_deg + turn_sigma_deg * turn_sigma_deg;
+    node.chain_variance = parent->chain_variance + variance;
     if (options_.odometry_sigma_deg > 0.0) {
-      edges_.push_back({parent->id, id, odometry, InverseVariance(options_.odometry_sigma_deg)});
+      edges_.push_back({parent->id, id, odometry, 1.0 / variance});
     }
     double sigma_deg = 0.0;
     if (options_.consecutive_edges && use_2d) {
@@ -145,6 +164,10 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
     std::vector<Candidate> candidates;
     for (const Node& old : nodes_) {
       if (old.timestamp_s > timestamp_s - options_.min_loop_gap_s) continue;
+      if (options_.keep_absolute_corrections &&
+          (node.absolutely_corrected || ChainHasAbsoluteCorrection(old.id))) {
+        continue;
+      }
       const double angle_deg = ViewAngleDeg(old.world_from_keyframe, node.world_from_keyframe);
       if (angle_deg > options_.max_view_angle_deg) continue;
       if (SymmetricKlDivergence(old.histogram, node.histogram) > options_.max_histogram_kl) {
@@ -179,21 +202,26 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
         }
       }
       if (measured) {
-        edges_.push_back(
-            {candidate.node->id, id, measured->to_from_from, InverseVariance(measured->sigma_deg)});
-        ++loops;
-        ++stats_.loops;
-        // Drift shows as a disagreement larger than the odometry chain's and
-        // the loop's noise explain; below that a correction would only add
-        // the loop's noise to the rotations.
         const SO3d odometry =
             node.world_from_keyframe.inverse() * candidate.node->world_from_keyframe;
         const double disagreement_deg = AngularDistance(measured->to_from_from, odometry) / kDegree;
-        const double chain = static_cast<double>(ChainLength(candidate.node->id));
-        const double expected_deg =
-            std::sqrt(chain * options_.odometry_sigma_deg * options_.odometry_sigma_deg +
-                      measured->sigma_deg * measured->sigma_deg);
-        if (disagreement_deg > options_.min_drift_sigmas * expected_deg) ++significant;
+        const double chain_variance = ChainVariance(candidate.node->id, node.chain_variance);
+        const double loop_variance = measured->sigma_deg * measured->sigma_deg;
+        const double expected_deg = std::sqrt(chain_variance + loop_variance);
+        EGO_LOG(kDebug) << "keyframes " << candidate.node->id << " -> " << id << ": loop "
+                        << disagreement_deg << " deg from the odometry, chain sigma "
+                        << std::sqrt(chain_variance) << " deg, loop sigma " << measured->sigma_deg
+                        << " deg";
+        // A loop that disagrees more than both sigmas explain is a wrong
+        // measurement, not drift.
+        if (disagreement_deg > options_.max_loop_sigmas * expected_deg) {
+          ++stats_.rejected;
+          continue;
+        }
+        edges_.push_back({candidate.node->id, id, measured->to_from_from, 1.0 / loop_variance});
+        ++loops;
+        ++stats_.loops;
+        if (chain_variance >= options_.min_chain_to_loop_variance * loop_variance) ++significant;
       }
     }
   }

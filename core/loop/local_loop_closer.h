@@ -32,6 +32,9 @@ struct LoopClosureOptions {
   // the corrections have not lowered the rotation error yet.
   bool detect_loops = false;      // On: --loop-closure.
   bool average_rotations = true;  // Off: --no-rotation-averaging.
+  // Loops over a keyframe whose rotation an absolute reference corrected
+  // are not used (AddKeyframe).
+  bool keep_absolute_corrections = true;
   // Depth-free 2D rotations (EstimatePairwiseRotation) for loops that the
   // engine's measurement does not give, and between consecutive keyframes.
   // Off by default: on our benchmarks they are 10-30 times noisier than the
@@ -46,17 +49,43 @@ struct LoopClosureOptions {
   // A 2D rotation that disagrees with the odometry by more than this is not
   // used (a wrong match, or a repeated texture) [deg].
   double max_disagreement_deg = 3.0;
-  // Edges are weighted by their inverse variance [deg^-2]: an odometry edge
-  // (the tracked relative rotation of consecutive keyframes) has this sigma,
-  // a 2D edge the larger of its own estimate and min_2d_sigma_deg (the
-  // feature noise model alone is optimistic: matches on a moving walker's
-  // view are biased by parallax and blur). 0 leaves odometry edges out.
-  double odometry_sigma_deg = 0.1;
+  // Edges are weighted by their inverse variance [deg^-2]. An odometry edge
+  // (the tracked relative rotation of consecutive keyframes) has the sigma
+  // sqrt(odometry_sigma_deg^2 + (f * angle)^2), f = odometry_sigma_per_deg,
+  // or fast_turn_sigma_per_deg when the head turned faster than
+  // fast_turn_deg_per_s between the two: the odometry errs in proportion to
+  // how far the head turned, and more in fast turns (on sharp_turns and
+  // mixed_day, 0.5% of the angle in RMS below 4 deg a frame and 1.5-2.5%
+  // above; docs/egomotion.md, "Loop closure"). So a loop over a sharp turn
+  // outweighs its chain and a loop over a slow walk does not. A 2D edge has
+  // the larger of its own estimate and min_2d_sigma_deg (the feature noise
+  // model alone is optimistic: matches on a moving walker's view are biased
+  // by parallax and blur). A base sigma of 0 leaves odometry edges out.
+  double odometry_sigma_deg = 0.02;
+  double odometry_sigma_per_deg = 0.005;  // [deg / deg of the edge's rotation]
+  double fast_turn_deg_per_s = 120.0;     // [deg / s]
+  double fast_turn_sigma_per_deg = 0.02;  // [deg / deg]
+  // A loop measured by the engine's tracker (the new keyframe against the
+  // old one's depth) has the sigma sqrt(direct_loop_sigma_deg^2 +
+  // (direct_loop_sigma_per_deg * the angle between the two views)^2): the
+  // less the two views overlap, the worse it is (on sharp_turns, 0.05-0.36
+  // deg off below 10 deg, 0.3-0.9 deg at 11-17 deg, 0.3-2.4 deg at 22-30 deg;
+  // on mixed_day smaller loops are as far off as 0.4 deg).
   double direct_loop_sigma_deg = 0.4;
-  // Rotation averaging runs when a loop disagrees with the odometry by more
-  // than this many sigmas of the odometry chain and the loop together
-  // (drift); a smaller disagreement is noise, which a correction would add.
-  double min_drift_sigmas = 4.0;  // Of a loop measured by the engine's tracker [deg].
+  // A direct loop is tracked both ways (new keyframe against the old one's
+  // depth and back); it is used only when the two rotations agree to this,
+  // and then as their mean [deg]. 0 tracks one way only.
+  double max_loop_asymmetry_deg = 0.5;
+  double direct_loop_sigma_per_deg = 0.035;  // [deg / deg]
+  // A loop is an outlier, and not used, when it disagrees with the odometry
+  // chain by more than this many sigmas of the chain and the loop together
+  // (a wrong convergence of the loop's tracking).
+  double max_loop_sigmas = 3.0;
+  // Rotation averaging runs when a loop is accepted whose chain is less
+  // certain than the loop by this factor of variance: then the loop knows
+  // better than the odometry; a loop over a well-measured chain would only
+  // add its own noise to it (it stays in the graph for later runs).
+  double min_chain_to_loop_variance = 1.0;
   double min_2d_sigma_deg = 0.5;
   double sigma_2d_factor = 4.0;  // Applied to the 2D estimate's own sigma [1].
   PairwiseRotationOptions pairwise;
@@ -98,6 +127,14 @@ class LocalLoopCloser {
   // the odometry itself) and, when that gives nothing, by the depth-free 2D
   // rotation if `loop_2d` is on. The callback gets the old keyframe's id and
   // returns cam_new_from_cam_old with its sigma [deg].
+  //
+  // `absolutely_corrected`: the new keyframe's rotation was corrected by an
+  // absolute reference (the floor's tilt, the edges' heading) after it was
+  // tracked. A loop over such a keyframe compares the loop with a chain that
+  // is no longer odometry alone; averaging would undo the absolute
+  // correction with the loop (on sharp_turns seed 5 it kept 2.5 deg of
+  // error that the floor had halved), so such loops are not used while
+  // `keep_absolute_corrections` is on.
   struct Measurement {
     SO3d to_from_from;
     double sigma_deg = 0.0;
@@ -107,7 +144,8 @@ class LocalLoopCloser {
                                         const IntensityHistogram& histogram,
                                         const SO3d& world_from_keyframe,
                                         std::optional<int> parent_id,
-                                        const LoopMeasurer& measure_loop = nullptr);
+                                        const LoopMeasurer& measure_loop = nullptr,
+                                        bool absolutely_corrected = false);
 
   // Forgets every keyframe (a new segment with a map of its own).
   void Reset();
@@ -122,6 +160,9 @@ class LocalLoopCloser {
     PairwiseFeatures features;  // Of its working image, for every pair it is in.
     IntensityHistogram histogram;
     SO3d world_from_keyframe;
+    // Of the odometry chain from the first keyframe of the graph [deg^2].
+    double chain_variance = 0.0;
+    bool absolutely_corrected = false;
   };
   struct Edge {
     int from = -1;  // Node ids; j_from_i maps camera `from` to camera `to`.
@@ -131,8 +172,12 @@ class LocalLoopCloser {
   };
 
   const Node* Find(int id) const;
-  // Odometry edges from keyframe `old_id` to the one being added.
-  int ChainLength(int old_id) const;
+  // Whether a keyframe after `old_id` in the window was corrected by an
+  // absolute reference.
+  bool ChainHasAbsoluteCorrection(int old_id) const;
+  // Variance of the odometry chain's rotation from keyframe `old_id` to the
+  // one being added [deg^2].
+  double ChainVariance(int old_id, double new_chain_variance) const;
   // The 2D rotation to_from_from if it is measured and agrees with the
   // odometry's; counts the outcome.
   // Sets *sigma_deg to the measurement's sigma.

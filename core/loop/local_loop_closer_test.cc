@@ -130,7 +130,7 @@ TEST(LocalLoopCloser, ASweepBackClosesLoopsAndRemovesTheDrift) {
   // The test's odometry drifts by 0.5 deg a keyframe: so says its sigma.
   LoopClosureOptions options = LoopsOn();
   options.odometry_sigma_deg = 0.5;
-  options.min_drift_sigmas = 2.0;
+  options.odometry_sigma_per_deg = 0.0;
   const SweepResult sweep = RunSweep(options);
   EXPECT_GT(sweep.stats.loops, 0);
   EXPECT_GT(sweep.stats.averagings, 0);
@@ -149,7 +149,7 @@ TEST(LocalLoopCloser, LoopsMeasuredByTheEngineAreUsed) {
   // Every loop measured exactly (as the engine's tracker nearly does), no 2D rotations.
   LoopClosureOptions options = LoopsOn();
   options.odometry_sigma_deg = 0.5;  // As the test's odometry drifts.
-  options.min_drift_sigmas = 2.0;
+  options.odometry_sigma_per_deg = 0.0;
   const SweepResult sweep = RunSweep(options, /*exact_loops=*/true);
   EXPECT_GT(sweep.stats.loops, 0);
   EXPECT_EQ(sweep.stats.consecutive_edges, 0);
@@ -184,6 +184,98 @@ TEST(LocalLoopCloser, KeyframesLeaveTheWindow) {
   // Keyframes 0.5 s apart: at most five in a 2 s window.
   EXPECT_EQ(sweep.max_keyframes, 5);
   EXPECT_EQ(RunSweep(LoopsOn()).max_keyframes, 9);
+}
+
+// Keyframes half a second apart, all with the same image (so only the view
+// angle picks loop candidates), whose odometry turns by `odometry_yaw_deg`
+// while the truth turns by `truth_yaw_deg`; loops are measured exactly with
+// the engine's sigma. Returns the final (corrected) rotations.
+struct ChainResult {
+  std::vector<SO3d> corrected;
+  LoopClosureStats stats;
+};
+ChainResult RunChain(const LoopClosureOptions& options, const std::vector<double>& truth_yaw_deg,
+                     const std::vector<double>& odometry_yaw_deg,
+                     const std::vector<bool>& absolutely_corrected = {}) {
+  const cv::Mat image = View(Panorama(), SO3d());
+  const IntensityHistogram histogram = ComputeHistogram(image);
+  LocalLoopCloser closer(options, TestCamera());
+  ChainResult result;
+  std::vector<SO3d> odometry;
+  for (size_t k = 0; k < truth_yaw_deg.size(); ++k) {
+    odometry.push_back(Yaw(odometry_yaw_deg[k]));
+    const SO3d input =
+        k == 0 ? odometry[0] : result.corrected[k - 1] * odometry[k - 1].inverse() * odometry[k];
+    result.corrected.push_back(input);
+    const LocalLoopCloser::LoopMeasurer measurer = [&truth_yaw_deg, k](int old_id) {
+      return std::optional<LocalLoopCloser::Measurement>(
+          {Yaw(truth_yaw_deg[k]).inverse() * Yaw(truth_yaw_deg[static_cast<size_t>(old_id)]), 0.4});
+    };
+    const bool corrected = k < absolutely_corrected.size() && absolutely_corrected[k];
+    const std::optional<LocalLoopCloser::Correction> correction = closer.AddKeyframe(
+        static_cast<int>(k), 0.5 * static_cast<double>(k), image, histogram, input,
+        k == 0 ? std::nullopt : std::optional<int>(static_cast<int>(k) - 1), measurer, corrected);
+    if (!correction) continue;
+    for (const auto& [id, rotation] : correction->world_from_keyframe) {
+      result.corrected[static_cast<size_t>(id)] = rotation;
+    }
+  }
+  result.stats = closer.stats();
+  return result;
+}
+
+double YawErrorDeg(const SO3d& rotation, double truth_yaw_deg) {
+  return AngularDistance(rotation, Yaw(truth_yaw_deg)) / kDegree;
+}
+
+// A glance of 80 deg in half a second and back, over-rotated by 1 deg by the
+// odometry: the loop back to the start outweighs the fast turns' edges.
+const std::vector<double> kGlanceTruth = {0, 0, 80, 0, 0};
+const std::vector<double> kGlanceOdometry = {0, 0, 81, 1, 1};
+
+TEST(LocalLoopCloser, ALoopOverAFastTurnCorrectsIt) {
+  const ChainResult result = RunChain(LoopsOn(), kGlanceTruth, kGlanceOdometry);
+  EXPECT_GT(result.stats.loops, 0);
+  EXPECT_GT(result.stats.averagings, 0);
+  EXPECT_LT(YawErrorDeg(result.corrected.back(), 0.0), 0.15);
+  // The correction went to the fast edges: the keyframe before the glance
+  // keeps its rotation.
+  EXPECT_LT(YawErrorDeg(result.corrected[1], 0.0), 0.01);
+}
+
+TEST(LocalLoopCloser, ALoopOverASlowChainLeavesIt) {
+  // The same 1 deg of disagreement over a slow sweep: the odometry's chain
+  // (0.005 deg a deg of turn) is better than the loop (0.4 deg), so the
+  // loop joins the graph without triggering averaging.
+  const ChainResult result = RunChain(LoopsOn(), {0, 5, 10, 5, 0}, {0, 5.25, 10.5, 5.75, 1.0});
+  EXPECT_GT(result.stats.loops, 0);
+  EXPECT_EQ(result.stats.averagings, 0);
+  EXPECT_NEAR(YawErrorDeg(result.corrected.back(), 0.0), 1.0, 1e-9);
+}
+
+TEST(LocalLoopCloser, ALoopFarOutsideBothSigmasIsRefused) {
+  // 2.5 deg of disagreement over a slow chain: more than 3 sigmas of the
+  // chain and the loop together (0.41 deg), a wrong loop.
+  // (Keyframe 3's loop to keyframe 0 agrees and is used.)
+  const ChainResult result = RunChain(LoopsOn(), {0, 5, 10, 5, 0}, {0, 5, 10, 5, 2.5});
+  EXPECT_EQ(result.stats.loops, 1);
+  EXPECT_GT(result.stats.rejected, 0);
+  EXPECT_EQ(result.stats.averagings, 0);
+  EXPECT_NEAR(YawErrorDeg(result.corrected.back(), 0.0), 2.5, 1e-9);
+}
+
+TEST(LocalLoopCloser, LoopsOverAnAbsoluteCorrectionAreNotUsed) {
+  // The glance again, with the floor or the edges correcting keyframe 3:
+  // the chain is no longer odometry alone, and a loop would undo that
+  // correction.
+  const std::vector<bool> corrected = {false, false, false, true, false};
+  const ChainResult kept = RunChain(LoopsOn(), kGlanceTruth, kGlanceOdometry, corrected);
+  EXPECT_EQ(kept.stats.loops, 0);
+  EXPECT_EQ(kept.stats.averagings, 0);
+  LoopClosureOptions options = LoopsOn();
+  options.keep_absolute_corrections = false;
+  const ChainResult overridden = RunChain(options, kGlanceTruth, kGlanceOdometry, corrected);
+  EXPECT_GT(overridden.stats.averagings, 0);
 }
 
 }  // namespace
