@@ -135,9 +135,8 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
             "straight edges of a built scene (corridors, rooms, streets), seen at each keyframe");
   // Ablations of the paper's contribution (section 4).
   AddSwitch(app, "loop-closure", &options->engine.loop.detect_loops,
-            "Close short local loops and correct rotations by rotation averaging (off by "
-            "default: on our benchmarks it has not yet lowered the rotation error, "
-            "docs/egomotion.md)");
+            "Close short local loops (the head looking back where it looked seconds ago) "
+            "and correct rotations by rotation averaging");
   app.add_flag_function(
       "--no-rotation-averaging",
       [options](int64_t) { options->engine.loop.average_rotations = false; },

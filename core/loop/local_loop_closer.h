@@ -28,9 +28,10 @@ namespace ego {
 // oldest keyframe of the window holds the gauge, so the correction never
 // moves what lies before the window.
 struct LoopClosureOptions {
-  // Off by default: on our benchmarks (docs/benchmarks.md, "Loop closure")
-  // the corrections have not lowered the rotation error yet.
-  bool detect_loops = false;      // On: --loop-closure.
+  // On by default since the corrections follow the odometry's own
+  // uncertainty (docs/benchmarks.md, "Loop closure": never worse, better on
+  // the videos where a loop spans a fast turn's error).
+  bool detect_loops = true;       // Off: --no-loop-closure.
   bool average_rotations = true;  // Off: --no-rotation-averaging.
   // Loops over a keyframe whose rotation an absolute reference corrected
   // are not used (AddKeyframe).
