@@ -893,13 +893,34 @@ class EgomotionEstimator::Impl {
     tracker_.SetKeyframe(*active_.keyframe);
   }
 
+  // A keyframe kept for loops back to it: its final depth map compacted to
+  // the valid pixels (a fifth of the full map's memory), the pyramid shared.
+  struct LoopKeyframe {
+    int id = -1;
+    int64_t frame_index = -1;
+    double timestamp_s = 0.0;
+    std::shared_ptr<const ImagePyramid> pyramid;
+    CompactDepthMap depth;
+
+    Keyframe Expand() const {
+      Keyframe keyframe;
+      keyframe.id = id;
+      keyframe.frame_index = frame_index;
+      keyframe.timestamp_s = timestamp_s;
+      keyframe.pyramid = pyramid;
+      keyframe.depth = depth.Expand();
+      return keyframe;
+    }
+  };
+
   // Keyframes with their final depth, for loops back to them within the
-  // loop window: a copy of the depth map, the pyramid shared.
+  // loop window.
   void KeepForLoops(const Keyframe& keyframe) {
     if (!options_.loop.detect_loops || !options_.loop.average_rotations) return;
-    loop_keyframes_.push_back(std::make_shared<const Keyframe>(keyframe));
+    loop_keyframes_.push_back({keyframe.id, keyframe.frame_index, keyframe.timestamp_s,
+                               keyframe.pyramid, CompactDepthMap(keyframe.depth)});
     while (!loop_keyframes_.empty() &&
-           (loop_keyframes_.front()->timestamp_s < keyframe.timestamp_s - options_.loop.window_s ||
+           (loop_keyframes_.front().timestamp_s < keyframe.timestamp_s - options_.loop.window_s ||
             static_cast<int>(loop_keyframes_.size()) > options_.loop_keyframes)) {
       loop_keyframes_.pop_front();
     }
@@ -909,13 +930,15 @@ class EgomotionEstimator::Impl {
   // the old one by direct tracking against the old keyframe's depth,
   // starting from the odometry's relative pose.
   std::optional<LocalLoopCloser::Measurement> MeasureLoop(int old_id, const ImagePyramid& pyramid) {
-    const Keyframe* old = nullptr;
-    for (const auto& k : loop_keyframes_) {
-      if (k->id == old_id) old = k.get();
+    const LoopKeyframe* kept = nullptr;
+    for (const LoopKeyframe& k : loop_keyframes_) {
+      if (k.id == old_id) kept = &k;
     }
     const auto pose = keyframe_poses_.find(old_id);
-    if (old == nullptr || pose == keyframe_poses_.end()) return std::nullopt;
+    if (kept == nullptr || pose == keyframe_poses_.end()) return std::nullopt;
     const Clock::time_point start = Clock::now();
+    const Keyframe expanded = kept->Expand();
+    const Keyframe* old = &expanded;
     const Sim3d old_from_new = pose->second.inverse() * active_.world_from_keyframe;
     const SE3d guess = SE3d(old_from_new.rotation(), old_from_new.translation()).inverse();
     const TrackingResult result = tracker_.Track(*old, pyramid, guess, brightness_);
@@ -1307,8 +1330,8 @@ class EgomotionEstimator::Impl {
   DirectTracker tracker_;
   DepthMapper mapper_;
   LocalLoopCloser loop_closer_;
-  std::map<int, Sim3d> keyframe_poses_;  // world_from_keyframe of every keyframe, by id.
-  std::deque<std::shared_ptr<const Keyframe>> loop_keyframes_;  // Oldest first.
+  std::map<int, Sim3d> keyframe_poses_;      // world_from_keyframe of every keyframe, by id.
+  std::deque<LoopKeyframe> loop_keyframes_;  // Oldest first.
 
   bool initialized_ = false;
   std::vector<BufferedFrame> buffer_;

@@ -138,12 +138,22 @@ TEST(EgomotionCliTest, RotationCheckKeepsARightTrackedRotation) {
   const size_t open_at = run.err.rfind('(', vetoed_at);
   ASSERT_NE(open_at, std::string::npos) << run.err;
   EXPECT_GE(std::stoi(run.err.substr(open_at + 1, vetoed_at - open_at - 1)), 1) << run.err;
-  const auto eval = RunEgotask("eval traj --gt '" + folder / "video/groundtruth.txt" + "' --est '" +
-                               folder / "traj.txt" + "' -o '" + folder / "eval.json" + "'");
+  const std::string eval_args = "eval traj --gt '" + folder / "video/groundtruth.txt" +
+                                "' --est '" + folder / "traj.txt" + "' -o '";
+  const auto eval = RunEgotask(eval_args + folder / "eval.json" + "' --rpe-windows 1,5,10");
   ASSERT_EQ(eval.exit_code, 0) << eval.err;
   const nlohmann::json result = ReadJson(folder / "eval.json");
   EXPECT_LT(result["rotation_rmse_deg"].get<double>(), 0.4);
   EXPECT_EQ(result["breaks"], 0);
+  ASSERT_EQ(result["rpe"].size(), 3u);
+  EXPECT_EQ(result["rpe"][2]["window_s"], 10.0);
+  // A 10 s window over 20 s of video: rotation drift per second below the 1 s one's.
+  EXPECT_LT(result["rpe"][2]["rotation_deg_per_s"].get<double>(),
+            result["rpe"][0]["rotation_deg_per_s"].get<double>());
+  const auto bad = RunEgotask(eval_args + folder / "bad.json" + "' --rpe-windows 1,-5");
+  EXPECT_EQ(bad.exit_code, 2);  // A bad option value: a usage error.
+  EXPECT_NE(bad.err.find("RPE windows must be positive"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(folder / "bad.json"));
 }
 
 TEST(EgomotionCliTest, BadInputGivesOneLineAndNoOutput) {

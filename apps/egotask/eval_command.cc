@@ -266,6 +266,10 @@ int RunEval(int argc, char** argv) {
                    "Largest time difference of associated poses [s]")
       ->capture_default_str();
   traj->add_flag("--no-scale", no_scale, "Align with SE(3) instead of Sim(3) (metric estimates)");
+  traj->add_option("--rpe-windows", options.rpe_windows_s,
+                   "Windows of the relative pose error, comma-separated [s]")
+      ->delimiter(',')
+      ->capture_default_str();
   traj->add_option("--max-missing", options.max_missing_frames,
                    "Frames without an estimate that make a break when exceeded")
       ->capture_default_str();

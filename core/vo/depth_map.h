@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cassert>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -88,6 +89,59 @@ class DepthMap {
   int width_ = 0;
   int height_ = 0;
   std::vector<DepthHypothesis> pixels_;
+};
+
+// The valid hypotheses of a depth map and what the tracker reads of them
+// (inverse depth, smoothed inverse depth, their variances): 20 bytes a valid
+// pixel, where the full map takes 24 bytes for every pixel. For keeping many
+// keyframes' final maps cheaply (the loop window: 30 maps of which a fifth of
+// the pixels are valid). Expand() gives a map with those fields of the valid
+// pixels and default hypotheses elsewhere; the mapper's bookkeeping (validity,
+// blacklist, skip counts, priors) is not kept, so the expanded map is for
+// tracking against, not for mapping on.
+class CompactDepthMap {
+ public:
+  CompactDepthMap() = default;
+  explicit CompactDepthMap(const DepthMap& map) : width_(map.width()), height_(map.height()) {
+    const std::vector<DepthHypothesis>& pixels = map.pixels();
+    for (size_t i = 0; i < pixels.size(); ++i) {
+      const DepthHypothesis& h = pixels[i];
+      if (!h.valid) continue;
+      points_.push_back({static_cast<uint32_t>(i), h.inverse_depth, h.variance,
+                         h.inverse_depth_smoothed, h.variance_smoothed});
+    }
+    points_.shrink_to_fit();
+  }
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  size_t size() const { return points_.size(); }
+
+  DepthMap Expand() const {
+    DepthMap map(width_, height_);
+    std::vector<DepthHypothesis>& pixels = map.pixels();
+    for (const Point& p : points_) {
+      DepthHypothesis& h = pixels[p.index];
+      h.inverse_depth = p.inverse_depth;
+      h.variance = p.variance;
+      h.inverse_depth_smoothed = p.inverse_depth_smoothed;
+      h.variance_smoothed = p.variance_smoothed;
+      h.valid = true;
+    }
+    return map;
+  }
+
+ private:
+  struct Point {
+    uint32_t index;  // y * width + x.
+    float inverse_depth;
+    float variance;
+    float inverse_depth_smoothed;
+    float variance_smoothed;
+  };
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<Point> points_;
 };
 
 }  // namespace ego

@@ -542,6 +542,51 @@ TEST_F(TrackerTest, CachesPointsPerKeyframeAndSubsamples) {
   EXPECT_FALSE(tracker.Track(keyframe, frame, SE3d()).ok);
 }
 
+// The loop window keeps keyframes' maps compacted (CompactDepthMap): the
+// mapper's bookkeeping goes, invalid pixels go, and tracking against the
+// expanded map must give exactly what tracking against the full one gives.
+TEST_F(TrackerTest, CompactDepthMapTracksExactlyAsTheFullMap) {
+  Keyframe full = MakeKeyframe(*keyframe_render_, 6.0, 3);
+  // Bookkeeping the compact map drops, and invalid pixels with stale values.
+  int valid = 0;
+  for (int v = 0; v < kHeight; ++v) {
+    for (int u = 0; u < kWidth; ++u) {
+      DepthHypothesis& h = full.depth.at(u, v);
+      h.blacklist = static_cast<int8_t>(-(u % 3));
+      h.skip_updates = static_cast<uint8_t>(v % 2);
+      if (h.valid && (u + v) % 7 == 0) h.variance_smoothed = 0.0f;  // Falls back to variance.
+      if (h.valid && (u + 2 * v) % 11 == 0) {
+        h.valid = false;  // Removed by the mapper: its numbers stay.
+        h.validity = -3;
+      }
+      valid += h.valid ? 1 : 0;
+    }
+  }
+  const CompactDepthMap compact(full.depth);
+  EXPECT_EQ(static_cast<int>(compact.size()), valid);
+  EXPECT_EQ(compact.width(), kWidth);
+  EXPECT_EQ(compact.height(), kHeight);
+  Keyframe expanded = full;
+  expanded.depth = compact.Expand();
+  EXPECT_EQ(expanded.depth.CountValid(), valid);
+  EXPECT_EQ(expanded.depth.MeanInverseDepth(), full.depth.MeanInverseDepth());
+  EXPECT_EQ(expanded.depth.at(1, 0).blacklist, 0);
+
+  const SE3d world_from_frame = Motion({0.02, -0.01, 0.03}, {0.2, 1.0, 0.1}, 2.0);
+  const Render frame_render = RenderBox(*texture_, world_from_frame);
+  const ImagePyramid frame(frame_render.intensity, TestCamera());
+  DirectTracker tracker{TrackerOptions()};
+  const TrackingResult a = tracker.Track(full, frame, SE3d());
+  DirectTracker other{TrackerOptions()};
+  const TrackingResult b = other.Track(expanded, frame, SE3d());
+  ASSERT_TRUE(a.ok) << a.BriefReport();
+  ASSERT_TRUE(b.ok) << b.BriefReport();
+  EXPECT_EQ(a.residual_rms, b.residual_rms);
+  EXPECT_EQ(a.frame_from_keyframe.rotation().quaternion().coeffs(),
+            b.frame_from_keyframe.rotation().quaternion().coeffs());
+  EXPECT_EQ(a.frame_from_keyframe.translation(), b.frame_from_keyframe.translation());
+}
+
 // CPU time of this thread: the machine may be shared while tests run.
 double ThreadCpuMs() {
   timespec now{};

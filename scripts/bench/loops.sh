@@ -7,6 +7,7 @@
 #
 #   scripts/bench/loops.sh                       # 600 frames a video, no blur
 #   FRAMES=900 BLUR=1 SEEDS="1 2" scripts/bench/loops.sh
+#   ENGINE_FLAGS="--no-ground-tilt --no-manhattan" scripts/bench/loops.sh  # both on another base
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BIN=${EGOTASK_BUILD_DIR:-build}/bin/egotask
@@ -27,8 +28,11 @@ run_pair() {
   local name=$1 input=$2 gt=$3 frames=$4; shift 4
   local slug=${name// /_}
   for variant in full ablated; do
-    local flags=(--loop-closure)
-    [ "$variant" = ablated ] && flags=(--no-loop-closure --no-rotation-averaging)
+    # ENGINE_FLAGS (word-split on purpose) go to both variants.
+    # shellcheck disable=SC2206
+    local flags=(${ENGINE_FLAGS:-} --loop-closure)
+    # shellcheck disable=SC2206
+    [ "$variant" = ablated ] && flags=(${ENGINE_FLAGS:-} --no-loop-closure --no-rotation-averaging)
     local out=$WORK/$slug.$variant.txt
     /usr/bin/time -f "%e" -o "$out.time" "$BIN" egomotion "$input" -o "$out" --no-progress "$@" \
       "${flags[@]}" 2>"$out.log" || { echo "egomotion failed on $input:" >&2; cat "$out.log" >&2; return 1; }
