@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -67,6 +68,7 @@ bool CheckModelHeader(const std::string& text, std::string* why) {
   std::string line;
   int line_number = 0;
   long classes = -1;
+  std::set<std::string> seen;
   while (std::getline(lines, line)) {
     ++line_number;
     std::istringstream words(line);
@@ -90,6 +92,9 @@ bool CheckModelHeader(const std::string& text, std::string* why) {
       return true;
     };
     const auto pairs = [&] { return static_cast<size_t>(classes * (classes - 1) / 2); };
+    // libsvm's reader allocates a header array each time its key comes and
+    // leaks the one before (fuzz/model_fuzzer: "probA" twice).
+    if (!seen.insert(key).second) return fail("appears twice");
     bool ok = true;
     if (key == "svm_type" || key == "kernel_type") {
       static const std::vector<std::string> kSvmTypes = {"c_svc", "nu_svc", "one_class",

@@ -103,7 +103,8 @@ TEST(SvmClassifier, RefusesBadTrainingDataAndBrokenModels) {
   EXPECT_FALSE(SvmClassifier::FromJson(garbage).ok());
   // A header value that does not parse (fuzz/model_fuzzer: libsvm's reader
   // leaked its header arrays on it), a count that does not match nr_class,
-  // an unknown key: each refused with the line.
+  // an unknown key, a key twice (libsvm's reader leaked the first array):
+  // each refused with the line.
   const std::string text = json["libsvm"].get<std::string>();
   const auto with_line = [&](const std::string& key, const std::string& line) {
     nlohmann::json broken = json;
@@ -120,7 +121,10 @@ TEST(SvmClassifier, RefusesBadTrainingDataAndBrokenModels) {
                                                         {"rho", "rho 1 2"},
                                                         {"gamma", "gamma nan"},
                                                         {"nr_class", "nr_class 2\nweights 1 2"},
-                                                        {"svm_type", "svm_type big_svc"}}) {
+                                                        {"svm_type", "svm_type big_svc"},
+                                                        {"rho", "rho 0.5\nrho 0.5"},
+                                                        {"label", "label 0 1\nlabel 0 1"},
+                                                        {"gamma", "gamma 0.5\ngamma 0.5"}}) {
     const StatusOr<SvmClassifier> broken = SvmClassifier::FromJson(with_line(key, line));
     ASSERT_FALSE(broken.ok()) << line;
     EXPECT_NE(broken.status().message().find("line "), std::string::npos)
