@@ -94,11 +94,11 @@ class DepthMap {
 // The valid hypotheses of a depth map and what the tracker reads of them
 // (inverse depth, smoothed inverse depth, their variances): 20 bytes a valid
 // pixel, where the full map takes 24 bytes for every pixel. For keeping many
-// keyframes' final maps cheaply (the loop window: 30 maps of which a fifth of
-// the pixels are valid). Expand() gives a map with those fields of the valid
-// pixels and default hypotheses elsewhere; the mapper's bookkeeping (validity,
-// blacklist, skip counts, priors) is not kept, so the expanded map is for
-// tracking against, not for mapping on.
+// keyframes' final maps cheaply (the loop window: up to 32 maps, a fifth to
+// a third of whose pixels are valid). Expand() gives a map with those fields
+// of the valid pixels and default hypotheses elsewhere; the mapper's
+// bookkeeping (validity, blacklist, skip counts, priors) is not kept, so the
+// expanded map is for tracking against, not for mapping on.
 class CompactDepthMap {
  public:
   CompactDepthMap() = default;
