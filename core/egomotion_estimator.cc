@@ -1171,13 +1171,19 @@ class EgomotionEstimator::Impl {
                 check.rotation.b_from_a * *checked_keyframes_[kept - 1].two_d_from_previous;
             const double error_deg =
                 (long_check.rotation.b_from_a * closed.inverse()).Log().norm() * 180.0 / M_PI;
-            if (error_deg > options_.rotation_check_triangle_deg) {
+            // The tracked rotation from the grandparent, to which the long
+            // check compared the long 2D rotation, must close better: on a
+            // bent world it is the tracked chain that does not close.
+            if (error_deg > options_.rotation_check_triangle_deg &&
+                (long_check.disagreement_deg < error_deg ||
+                 error_deg > options_.rotation_check_triangle_max_deg)) {
               check.replace = false;
               open_triangle = true;
               ++summary_.rotation_checks_vetoed;
             }
             EGO_LOG(kDebug) << "keyframe " << grandparent.id << " -> " << id
-                            << ": the 2D triangle closes to " << error_deg << " deg";
+                            << ": the 2D triangle closes to " << error_deg << " deg, the tracked "
+                            << "rotation to " << long_check.disagreement_deg << " deg";
           }
         }
       }
@@ -1188,6 +1194,9 @@ class EgomotionEstimator::Impl {
                       << " deg from the tracked one; 2D ["
                       << (check.rotation.b_from_a.Log() * (180.0 / M_PI)).transpose()
                       << "] tracked [" << (tracked.Log() * (180.0 / M_PI)).transpose() << "]"
+                      << (check.posed_inliers >= 0 ? " (" + std::to_string(check.posed_inliers) +
+                                                         " inliers at the tracked pose)"
+                                                   : std::string())
                       << (check.checked_inliers >= 0
                               ? " (" + std::to_string(check.checked_inliers) +
                                     " inliers at the tracked rotation)"

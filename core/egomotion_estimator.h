@@ -100,8 +100,14 @@ struct EgomotionOptions {
   // And none when the 2D rotations parent -> new, grandparent -> parent and
   // grandparent -> new (all well determined) do not compose to within this
   // (a wrong essential matrix is rarely wrong the same way twice); 0 turns
-  // it off [deg].
+  // it off [deg]. Unless the tracked rotation grandparent -> new is further
+  // from the 2D one than the triangle's closure (a bent world: the tracked
+  // chain is what does not close; blurred sharp_turns seed 2 after its fast
+  // turn, 2D closures of 1.7 and 3.7 deg, the tracked 4.2 and 7.3) and the
+  // closure is within rotation_check_triangle_max_deg: beyond that the 2D
+  // rotations are no check at all (the same video, 21.8 deg).
   double rotation_check_triangle_deg = 1.0;
+  double rotation_check_triangle_max_deg = 5.0;  // [deg]
   // The 2D rotation grandparent -> new of the triangle needs this many
   // inliers (over two keyframes the overlap is smaller).
   int rotation_check_triangle_min_inliers = 50;

@@ -335,10 +335,11 @@ bool PairwiseRotationOptions::Check(std::string* why) const {
 
 bool RotationCheckOptions::Check(std::string* why) const {
   if (!(max_disagreement_deg > 0.0) || min_inliers < 5 || !(max_sigma_deg > 0.0) ||
-      !(min_disagreement_sigmas >= 0.0) || !(max_checked_inlier_ratio >= 0.0)) {
+      !(min_disagreement_sigmas >= 0.0) || !(max_checked_inlier_ratio >= 0.0) ||
+      !(max_posed_inlier_ratio >= 0.0) || min_posed_inliers < 0) {
     *why =
         "rotation check: a positive disagreement, at least 5 inliers, a positive sigma, sigmas "
-        ">= 0, an inlier ratio >= 0";
+        ">= 0, inlier ratios and counts >= 0";
     return false;
   }
   return pairwise.Check(why);
@@ -400,23 +401,38 @@ RotationCheck CheckRotation(const PairwiseFeatures& a, const PairwiseFeatures& b
                   check.disagreement_deg > options.min_disagreement_sigmas * measured->sigma_deg &&
                   measured->inliers >= options.min_inliers &&
                   measured->sigma_deg <= options.max_sigma_deg;
-  if (check.replace && measured->model == PairwiseRotation::Model::kEssential &&
-      options.max_checked_inlier_ratio > 0.0) {
-    // Do the matches contradict the checked rotation, or does it explain
-    // them as well with another translation (the rotation-translation
-    // ambiguity of a narrow view)?
-    std::vector<Eigen::Vector3d> starts = {measured->translation_direction};
-    if (translation_hint != nullptr && translation_hint->norm() > 0.0) {
-      starts.push_back(*translation_hint);
-    }
-    for (int axis = 0; axis < 3; ++axis) {
-      starts.push_back(Eigen::Vector3d::Unit(axis));
-      starts.push_back(-Eigen::Vector3d::Unit(axis));
-    }
+  if (check.replace && measured->model == PairwiseRotation::Model::kEssential) {
     const std::vector<Match> matches = MatchFeatures(a, b, camera, options.pairwise);
-    check.checked_inliers = InliersAtRotation(matches, camera, b_from_a, starts, options.pairwise);
-    if (check.checked_inliers >= options.max_checked_inlier_ratio * measured->inliers) {
-      check.replace = false;
+    // Does the checked pose, its rotation with its own translation, explain
+    // the matches? A tracker that settled on a bent world traded a rotation
+    // for a translation (a pitch for a step up or down): the matches fit the
+    // checked rotation only with another translation, which the test below
+    // would find. When they contradict the pose, the 2D rotation replaces it.
+    bool posed_contradicted = false;
+    if (translation_hint != nullptr && translation_hint->norm() > 0.0 &&
+        options.max_posed_inlier_ratio > 0.0 && measured->inliers >= options.min_posed_inliers) {
+      const double threshold = options.pairwise.ransac_threshold_px / MeanFocal(camera);
+      check.posed_inliers = static_cast<int>(
+          EssentialInliers(matches, b_from_a, translation_hint->normalized(), threshold).size());
+      posed_contradicted = check.posed_inliers < options.max_posed_inlier_ratio * measured->inliers;
+    }
+    if (!posed_contradicted && options.max_checked_inlier_ratio > 0.0) {
+      // Do the matches contradict the checked rotation, or does it explain
+      // them as well with another translation (the rotation-translation
+      // ambiguity of a narrow view)?
+      std::vector<Eigen::Vector3d> starts = {measured->translation_direction};
+      if (translation_hint != nullptr && translation_hint->norm() > 0.0) {
+        starts.push_back(*translation_hint);
+      }
+      for (int axis = 0; axis < 3; ++axis) {
+        starts.push_back(Eigen::Vector3d::Unit(axis));
+        starts.push_back(-Eigen::Vector3d::Unit(axis));
+      }
+      check.checked_inliers =
+          InliersAtRotation(matches, camera, b_from_a, starts, options.pairwise);
+      if (check.checked_inliers >= options.max_checked_inlier_ratio * measured->inliers) {
+        check.replace = false;
+      }
     }
   }
   return check;

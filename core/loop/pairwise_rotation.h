@@ -145,6 +145,19 @@ struct RotationCheckOptions {
   // sideways step, and the essential matrix may settle on the other
   // solution). 0 turns the test off [1].
   double max_checked_inlier_ratio = 0.95;
+  // First, given the checked pose's translation (CheckRotation's
+  // translation_hint) and a 2D estimate of at least min_posed_inliers
+  // inliers: the essential inliers of the checked pose itself, rotation and
+  // translation. Fewer than this fraction of the 2D model's contradict it,
+  // and the test above is not made: a tracker on a bent world trades a pitch
+  // for a step up or down, and its rotation fits the matches only with
+  // another translation (blurred sharp_turns seed 2 after its 345 deg/s
+  // turn: 0.95-0.99 of the inliers at the best translation, 0.73-0.87 at
+  // its own; right tracked rotations 0.92-1.1). With fewer inliers the
+  // matches are too few to judge a pose by (street_walk seed 1: a right
+  // pose at 0.67 of a wrong 2D model's 57). 0 turns it off [1].
+  double max_posed_inlier_ratio = 0.9;
+  int min_posed_inliers = 100;
   // FAST threshold 10 instead of 20: more corners on smeared and plain walls,
   // where the check is most needed (on the 1,800-frame blurred benchmark
   // street_walk seed 1 2.85 -> 1.67 deg, corridor_walk seed 3 23.1 -> 19.5).
@@ -161,15 +174,19 @@ struct RotationCheck {
   PairwiseRotation rotation;      // It, when measured.
   double disagreement_deg = 0.0;  // Between it and the checked rotation.
   bool replace = false;           // The 2D rotation should replace the checked one.
-  // Essential inliers of the checked rotation with its best translation
-  // (computed only when the 2D rotation would replace it).
+  // Essential inliers of the checked rotation with its best translation,
+  // and of the checked pose (rotation and translation_hint); each -1 when
+  // not computed (only when the 2D rotation would replace it).
   int checked_inliers = -1;
+  int posed_inliers = -1;
 };
 
 // Checks `b_from_a` (cam_b_from_cam_a) against the 2D rotation of the
 // features' images. The options must pass Check.
-// `translation_hint` (optional): the checked pose's translation direction
-// (in b), a start for the fit of the checked rotation's translation.
+// `translation_hint` (optional): the checked pose's translation (in b,
+// x_b = R x_a + t): the matches are tested at the checked pose itself
+// (RotationCheckOptions::max_posed_inlier_ratio), and it is a start for the
+// fit of the checked rotation's best translation.
 RotationCheck CheckRotation(const PairwiseFeatures& a, const PairwiseFeatures& b,
                             const PinholeCamera& camera, const SO3d& b_from_a,
                             const RotationCheckOptions& options,

@@ -241,6 +241,31 @@ TEST(CheckRotation, ReplacesATrackedRotationThatTurnedAway) {
   eager.max_checked_inlier_ratio = 0.0;  // The test off: the 2D rotation wins.
   EXPECT_TRUE(CheckRotation(a, b, camera, truth, eager).replace);
 
+  // With the checked pose's own translation the pose as a whole must explain
+  // the matches: the right rotation with the true translation is kept, the
+  // same rotation with a translation at right angles to it (a tracker that
+  // traded a rotation for a step) is not, where the free translation keeps it.
+  // (The room gives fewer matches than min_posed_inliers asks.)
+  eager.max_checked_inlier_ratio = options.max_checked_inlier_ratio;
+  eager.min_posed_inliers = 10;
+  const Eigen::Vector3d true_translation = (world_from_b.inverse() * world_from_a).translation();
+  const RotationCheck posed = CheckRotation(a, b, camera, truth, eager, &true_translation);
+  EXPECT_FALSE(posed.replace);
+  EXPECT_GE(posed.posed_inliers, eager.max_posed_inlier_ratio * posed.rotation.inliers);
+  EXPECT_GE(posed.checked_inliers, 0);  // Then the free test, which keeps it too.
+  const Eigen::Vector3d stepped =
+      true_translation.cross(Eigen::Vector3d::UnitZ()).normalized() * true_translation.norm();
+  const RotationCheck traded = CheckRotation(a, b, camera, truth, eager, &stepped);
+  EXPECT_TRUE(traded.replace) << traded.posed_inliers << " of " << traded.rotation.inliers;
+  EXPECT_LT(traded.posed_inliers, eager.max_posed_inlier_ratio * traded.rotation.inliers);
+  EXPECT_EQ(traded.checked_inliers, -1);                            // The free test not made.
+  EXPECT_FALSE(CheckRotation(a, b, camera, truth, eager).replace);  // No hint: the free test.
+  RotationCheckOptions few = eager;  // A 2D model of too few inliers to judge the pose by.
+  few.min_posed_inliers = traded.rotation.inliers + 1;
+  EXPECT_FALSE(CheckRotation(a, b, camera, truth, few, &stepped).replace);
+  eager.max_posed_inlier_ratio = 0.0;  // The posed test off: the free one decides.
+  EXPECT_FALSE(CheckRotation(a, b, camera, truth, eager, &stepped).replace);
+
   // A 2D estimate that is not well determined never replaces.
   RotationCheckOptions strict = options;
   strict.min_inliers = bent.rotation.inliers + 1;
@@ -269,6 +294,12 @@ TEST(CheckRotation, ReplacesATrackedRotationThatTurnedAway) {
   EXPECT_NE(why.find("rotation check"), std::string::npos);
   invalid = options;
   invalid.min_disagreement_sigmas = -1.0;
+  EXPECT_FALSE(invalid.Check(&why));
+  invalid = options;
+  invalid.max_posed_inlier_ratio = -0.5;
+  EXPECT_FALSE(invalid.Check(&why));
+  invalid = options;
+  invalid.min_posed_inliers = -1;
   EXPECT_FALSE(invalid.Check(&why));
 }
 
