@@ -86,6 +86,7 @@ FloorTiltOptions EgomotionOptions::FloorTilt() const {
   tilt.confirm_floors = ground_confirm_keyframes;
   tilt.agree_deg = ground_tilt_agree_deg;
   tilt.confirmed_max_deg = ground_tilt_confirmed_max_deg;
+  tilt.confirm_small = ground_tilt_confirm_small;
   return tilt;
 }
 

@@ -159,6 +159,11 @@ struct EgomotionOptions {
   // (FloorTiltTracker). 0 leaves them alone.
   double ground_tilt_agree_deg = 2.0;           // [deg]
   double ground_tilt_confirmed_max_deg = 30.0;  // [deg]
+  // Any floor beyond the deadband is taken only from the
+  // ground_tilt_confirm_small-th in a row that is, agreeing the same way: a
+  // single wrong fit among good ones does not tilt the world (mixed_day seed
+  // 5: one floor 3.2 deg off, its correction doubled the rotation error).
+  int ground_tilt_confirm_small = 2;  // [keyframes]
   // Rotation from the straight edges of a Manhattan world (core/vo/
   // manhattan.h): each new keyframe's edges give the three directions the
   // scene is built along, as seen from the camera; against the frame of the

@@ -171,7 +171,7 @@ bool FloorTiltOptions::Check(std::string* why) const {
     if (why != nullptr) *why = message;
     return false;
   };
-  if (reference_floors < 1 || confirm_floors < 1)
+  if (reference_floors < 1 || confirm_floors < 1 || confirm_small < 1)
     return fail("ground tilt: reference and confirm floors must be >= 1");
   if (!(gain > 0.0 && gain <= 1.0)) return fail("ground tilt: gain must be in (0, 1]");
   if (!(deadband_deg >= 0.0 && max_deg > deadband_deg))
@@ -200,10 +200,17 @@ SO3d FloorTiltTracker::Update(const Eigen::Vector3d& floor_down) {
   const double max_angle =
       gate_.Update(angle, AngleBetween(floor_down, last_off_) <= options_.agree_deg * kRad);
   if (gate_.run() > 0) last_off_ = floor_down;
-  const SO3d correction = FloorTiltCorrection(floor_down, reference_, options_.gain,
-                                              options_.deadband_deg * kRad, max_angle);
+  const bool beyond = angle > options_.deadband_deg * kRad;
+  const bool agrees = AngleBetween(floor_down, last_beyond_) <= options_.agree_deg * kRad;
+  beyond_run_ = !beyond ? 0 : (beyond_run_ > 0 && agrees ? beyond_run_ + 1 : 1);
+  if (beyond) last_beyond_ = floor_down;
+  const SO3d correction = beyond_run_ < options_.confirm_small
+                              ? SO3d()
+                              : FloorTiltCorrection(floor_down, reference_, options_.gain,
+                                                    options_.deadband_deg * kRad, max_angle);
   // The next floor is measured in the corrected world.
   last_off_ = correction.matrix() * last_off_;
+  last_beyond_ = correction.matrix() * last_beyond_;
   return correction;
 }
 

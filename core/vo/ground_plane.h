@@ -77,11 +77,14 @@ SO3d FloorTiltCorrection(const Eigen::Vector3d& measured_down,
                          double max_angle_rad);
 
 struct FloorTiltOptions {
-  int reference_floors = 5;         // Their mean normal is the reference [floors].
-  double gain = 0.3;                // [1]
-  double deadband_deg = 1.5;        // The floor normal's noise [deg].
-  double max_deg = 5.0;             // Farther floors wait for confirmation [deg].
-  int confirm_floors = 3;           // In a row beyond max_deg, agreeing [floors].
+  int reference_floors = 5;   // Their mean normal is the reference [floors].
+  double gain = 0.3;          // [1]
+  double deadband_deg = 1.5;  // The floor normal's noise [deg].
+  double max_deg = 5.0;       // Farther floors wait for confirmation [deg].
+  int confirm_floors = 3;     // In a row beyond max_deg, agreeing [floors].
+  // Floors beyond the deadband are corrected only from the confirm_small-th
+  // in a row beyond it, each within agree_deg of the one before [floors].
+  int confirm_small = 2;
   double agree_deg = 2.0;           // Between consecutive ones [deg].
   double confirmed_max_deg = 30.0;  // Largest confirmed angle; 0: none [deg].
 
@@ -118,7 +121,9 @@ class FloorTiltTracker {
   Eigen::Vector3d reference_ = Eigen::Vector3d::Zero();
   int reference_count_ = 0;
   ConfirmationGate gate_;
-  Eigen::Vector3d last_off_ = Eigen::Vector3d::UnitY();  // The last floor beyond max_deg.
+  Eigen::Vector3d last_off_ = Eigen::Vector3d::UnitY();     // The last floor beyond max_deg.
+  Eigen::Vector3d last_beyond_ = Eigen::Vector3d::UnitY();  // The last beyond the deadband.
+  int beyond_run_ = 0;  // Floors in a row beyond the deadband, agreeing.
   double last_angle_deg_ = 0.0;
 };
 

@@ -134,9 +134,21 @@ TEST(GroundPlane, FloorTiltTrackerCorrectsAConfirmedLargeTilt) {
   for (double deg : {0.3, -0.3, 0.2, -0.2, 0.0}) {
     EXPECT_LT(AngleDeg(tracker.Update(DownTilted(deg))), 1e-15);
   }
-  // Within the gate: corrected at once, beyond the deadband only.
-  EXPECT_NEAR(AngleDeg(tracker.Update(DownTilted(3.5))), 0.3 * (3.5 - 1.5), 1e-6);
+  // Within the gate: a floor beyond the deadband waits for a second one
+  // in a row that agrees (a wrong fit does not repeat: mixed_day seed 5 had
+  // one 3.2 deg off among floors within 0.3 deg, and its correction doubled
+  // the video's rotation error); then corrected, beyond the deadband only.
+  EXPECT_LT(AngleDeg(tracker.Update(DownTilted(3.5))), 1e-15);
   EXPECT_LT(AngleDeg(tracker.Update(DownTilted(1.0))), 1e-15);
+  EXPECT_LT(AngleDeg(tracker.Update(DownTilted(3.5))), 1e-15);
+  EXPECT_LT(AngleDeg(tracker.Update(DownTilted(-3.5))), 1e-15);  // Disagrees: a new run.
+  EXPECT_NEAR(AngleDeg(tracker.Update(DownTilted(-3.0))), 0.3 * (3.0 - 1.5), 1e-6);
+  EXPECT_LT(AngleDeg(tracker.Update(DownTilted(1.0))), 1e-15);
+  FloorTiltOptions at_once = options;  // confirm_small 1: every floor taken.
+  at_once.confirm_small = 1;
+  FloorTiltTracker eager(at_once);
+  for (int k = 0; k < 5; ++k) eager.Update(DownTilted(0.0));
+  EXPECT_NEAR(AngleDeg(eager.Update(DownTilted(3.5))), 0.3 * (3.5 - 1.5), 1e-6);
   // A single floor far off (a ramp, a wall) is ignored, and so are far
   // floors that disagree with each other.
   EXPECT_LT(AngleDeg(tracker.Update(DownTilted(20.0))), 1e-15);
@@ -163,7 +175,7 @@ TEST(GroundPlane, FloorTiltTrackerCorrectsAConfirmedLargeTilt) {
   }
   EXPECT_GE(corrections, 5);
   EXPECT_LE(std::abs(world_tilt), 1.51);  // Converging geometrically.
-  EXPECT_GT(std::abs(world_tilt), 1.0);  // The deadband is left.
+  EXPECT_GT(std::abs(world_tilt), 1.0);   // The deadband is left.
   // Beyond confirmed_max_deg nothing is taken, however often it repeats;
   // 0 turns the confirmation off.
   for (double limit : {30.0, 0.0}) {
@@ -183,6 +195,9 @@ TEST(GroundPlane, FloorTiltTrackerCorrectsAConfirmedLargeTilt) {
   EXPECT_NE(why.find("agree"), std::string::npos);
   bad = options;
   bad.max_deg = 1.0;
+  EXPECT_FALSE(bad.Check(&why));
+  bad = options;
+  bad.confirm_small = 0;
   EXPECT_FALSE(bad.Check(&why));
 }
 
