@@ -2,7 +2,7 @@
 # Installs the Debian packages egotask needs, then configures and builds it.
 # Idempotent: when everything is installed and built, a second run only checks.
 #
-#   sudo scripts/setup.sh            # install + build (Release, build/)
+#   scripts/setup.sh                 # install (apt through sudo unless root) + build (Release, build/)
 #   scripts/setup.sh --no-build      # install only
 #   scripts/setup.sh --no-dev        # without the test tools (clang, libFuzzer)
 set -euo pipefail
