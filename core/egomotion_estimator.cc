@@ -844,8 +844,9 @@ class EgomotionEstimator::Impl {
       world_from_new = Sim3d(world_from_new.scale(), *floor.tilt * world_from_new.rotation(),
                              world_from_new.translation());
     }
+    std::vector<LocalLoopCloser::AbsoluteReference> references;
     if (const std::optional<SO3d> turn =
-            CorrectionFromEdges(working, keyframe->id, world_from_new)) {
+            CorrectionFromEdges(working, keyframe->id, world_from_new, &references)) {
       absolutely_corrected = true;
       SpreadCorrection(active_.keyframe->frame_index, index, *turn);
       world_from_new = Sim3d(world_from_new.scale(), *turn * world_from_new.rotation(),
@@ -886,7 +887,7 @@ class EgomotionEstimator::Impl {
     };
     const std::optional<LocalLoopCloser::Correction> correction = loop_closer_.AddKeyframe(
         active_.keyframe->id, timestamp_s, working, active_.keyframe->histogram,
-        world_from_new.rotation(), parent_id, measure_loop, absolutely_corrected);
+        world_from_new.rotation(), parent_id, measure_loop, absolutely_corrected, references);
     if (correction) {
       ApplyCorrection(*correction);
       if (options_.reinitialize) Reinitialize(*pyramid, parent_id, frame_from_keyframe);
@@ -994,9 +995,12 @@ class EgomotionEstimator::Impl {
 
   // The rotation correction of a new keyframe from its straight edges
   // (EgomotionOptions::manhattan): none when they give no Manhattan frame,
-  // while the reference forms, or when it agrees with the estimate.
-  std::optional<SO3d> CorrectionFromEdges(const cv::Mat& working, int id,
-                                          const Sim3d& world_from_new) {
+  // while the reference forms, or when it agrees with the estimate. Adds
+  // the Manhattan frame's measurement of the keyframe's rotation to
+  // `references` (for the loop closer's averaging).
+  std::optional<SO3d> CorrectionFromEdges(
+      const cv::Mat& working, int id, const Sim3d& world_from_new,
+      std::vector<LocalLoopCloser::AbsoluteReference>* references) {
     if (!options_.manhattan) return std::nullopt;
     const Clock::time_point start = Clock::now();
     const std::vector<LineObservation> lines =
@@ -1016,6 +1020,10 @@ class EgomotionEstimator::Impl {
       if (turn.Log().norm() > 0.0) {
         correction = turn;
         ++summary_.manhattan_updates;
+      }
+      if (const std::optional<SO3d>& measured = manhattan_.last_measured()) {
+        references->push_back(
+            {*measured, Eigen::Matrix3d::Identity(), options_.loop.edges_prior_sigma_deg});
       }
     }
     summary_.time_s["manhattan"] += SecondsSince(start);
@@ -1055,6 +1063,14 @@ class EgomotionEstimator::Impl {
       if (tilt.Log().norm() > 0.0) {
         correction.tilt = tilt;
         ++summary_.ground_tilt_updates;
+      }
+      // The floor measures the active keyframe's tilt, for the averaging.
+      if (const std::optional<SO3d>& turn = floor_tilt_.last_measured_turn()) {
+        const Eigen::Vector3d down = floor_tilt_.reference_down();
+        loop_closer_.AddAbsoluteReference(active_.keyframe->id,
+                                          {*turn * world_from_keyframe.rotation(),
+                                           Eigen::Matrix3d::Identity() - down * down.transpose(),
+                                           options_.loop.floor_prior_sigma_deg});
       }
     }
     double factor = 1.0;

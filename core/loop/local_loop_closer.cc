@@ -39,10 +39,11 @@ bool LoopClosureOptions::Check(std::string* why) const {
       !(odometry_sigma_per_deg >= 0.0) || !(fast_turn_sigma_per_deg >= 0.0) ||
       !(fast_turn_deg_per_s > 0.0) || !(min_2d_sigma_deg > 0.0) || !(direct_loop_sigma_deg > 0.0) ||
       !(direct_loop_sigma_per_deg >= 0.0) || !(max_loop_sigmas > 0.0) ||
-      !(min_chain_to_loop_variance >= 0.0)) {
+      !(min_chain_to_loop_variance >= 0.0) || !(floor_prior_sigma_deg > 0.0) ||
+      !(edges_prior_sigma_deg > 0.0)) {
     *why =
-        "loop closure: disagreement, loop sigmas and 2D sigma must be positive, odometry sigmas "
-        "and the variance ratio >= 0";
+        "loop closure: disagreement, loop, prior and 2D sigmas must be positive, odometry "
+        "sigmas and the variance ratio >= 0";
     return false;
   }
   return pairwise.Check(why) && averaging.Check(why);
@@ -103,10 +104,20 @@ std::optional<SO3d> LocalLoopCloser::Measure(const Node& from, const Node& to, d
   return measured->b_from_a;
 }
 
+bool LocalLoopCloser::AddAbsoluteReference(int id, const AbsoluteReference& reference) {
+  for (Node& node : nodes_) {
+    if (node.id == id) {
+      node.absolute.push_back(reference);
+      return true;
+    }
+  }
+  return false;
+}
+
 std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
     int id, double timestamp_s, const cv::Mat& image, const IntensityHistogram& histogram,
     const SO3d& world_from_keyframe, std::optional<int> parent_id, const LoopMeasurer& measure_loop,
-    bool absolutely_corrected) {
+    bool absolutely_corrected, const std::vector<AbsoluteReference>& references) {
   const auto start = std::chrono::steady_clock::now();
   ++stats_.keyframes;
   if (!parent_id || Find(*parent_id) == nullptr) Reset();
@@ -125,6 +136,7 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
 
   Node node{id, timestamp_s, {}, histogram, world_from_keyframe};
   node.absolutely_corrected = absolutely_corrected;
+  node.absolute = references;
   // Averaging runs when a loop closes: without either, 2D rotations are not needed.
   const bool measure = options_.detect_loops && options_.average_rotations;
   const bool use_2d = measure && (options_.loop_2d || options_.consecutive_edges);
@@ -164,7 +176,7 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
     std::vector<Candidate> candidates;
     for (const Node& old : nodes_) {
       if (old.timestamp_s > timestamp_s - options_.min_loop_gap_s) continue;
-      if (options_.keep_absolute_corrections &&
+      if (options_.keep_absolute_corrections && !options_.absolute_priors &&
           (node.absolutely_corrected || ChainHasAbsoluteCorrection(old.id))) {
         continue;
       }
@@ -258,9 +270,19 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::Average(int loops) {
     edge.weight = e.weight;
     edges.push_back(edge);
   }
+  std::vector<RotationPrior> priors;
+  if (options_.absolute_priors) {
+    for (size_t k = 1; k < nodes_.size(); ++k) {  // The gauge's would do nothing.
+      for (const AbsoluteReference& reference : nodes_[k].absolute) {
+        priors.push_back({static_cast<int>(k), reference.world_from_keyframe.inverse(),
+                          reference.axes, InverseVariance(reference.sigma_deg)});
+      }
+    }
+  }
   RotationAveragingOptions averaging = options_.averaging;
   averaging.gauge = 0;
-  const StatusOr<RotationAveragingResult> result = AverageRotations(edges, initial, averaging);
+  const StatusOr<RotationAveragingResult> result =
+      AverageRotations(edges, priors, initial, averaging);
   if (!result.ok()) {
     EGO_LOG(kDebug) << "rotation averaging over " << nodes_.size()
                     << " keyframes failed: " << result.status().message();
@@ -280,8 +302,9 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::Average(int loops) {
   stats_.edges_used += static_cast<int>(edges.size());
   stats_.max_correction_deg = std::max(stats_.max_correction_deg, largest_deg);
   EGO_LOG(kDebug) << "rotation averaging: " << nodes_.size() << " keyframes, " << edges.size()
-                  << " edges (" << loops << " new loops); largest change " << largest_deg
-                  << " deg; " << result->summary.BriefReport();
+                  << " edges (" << loops << " new loops), " << priors.size()
+                  << " absolute priors; largest change " << largest_deg << " deg; "
+                  << result->summary.BriefReport();
   return correction;
 }
 

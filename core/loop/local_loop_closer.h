@@ -34,8 +34,21 @@ struct LoopClosureOptions {
   bool detect_loops = true;       // Off: --no-loop-closure.
   bool average_rotations = true;  // Off: --no-rotation-averaging.
   // Loops over a keyframe whose rotation an absolute reference corrected
-  // are not used (AddKeyframe).
+  // are not used (AddKeyframe), unless absolute_priors is on.
   bool keep_absolute_corrections = true;
+  // Instead, the absolute references' measurements of keyframe rotations
+  // (AddAbsoluteReference: the floor's tilt, a Manhattan frame, whether or
+  // not they led to a correction) enter the averaging as priors
+  // (RotationPrior), and loops may cross corrected keyframes.
+  bool absolute_priors = true;
+  // Their sigmas, for the estimator to give them [deg]: a floor's tilt, a
+  // Manhattan frame. Measured on sharp_turns seeds 2, 3, 5 and mixed_day
+  // seed 4 (docs/egomotion.md, "Absolute priors in the averaging"): floors
+  // are noisy (about 1 deg) and their errors repeat from keyframe to
+  // keyframe, so 3 deg; edges at 0.3 deg (at 0.5 rotation errors 10-30%
+  // higher, at 1 deg 40-80%).
+  double floor_prior_sigma_deg = 3.0;
+  double edges_prior_sigma_deg = 0.3;
   // Depth-free 2D rotations (EstimatePairwiseRotation) for loops that the
   // engine's measurement does not give, and between consecutive keyframes.
   // Off by default: on our benchmarks they are 10-30 times noisier than the
@@ -132,13 +145,23 @@ class LocalLoopCloser {
   // `absolutely_corrected`: the new keyframe's rotation was corrected by an
   // absolute reference (the floor's tilt, the edges' heading) after it was
   // tracked. A loop over such a keyframe compares the loop with a chain that
-  // is no longer odometry alone; averaging would undo the absolute
-  // correction with the loop (on sharp_turns seed 5 it kept 2.5 deg of
-  // error that the floor had halved), so such loops are not used while
+  // is no longer odometry alone; averaging with the odometry alone would
+  // undo the absolute correction with the loop (on sharp_turns seed 5 it
+  // kept 2.5 deg of error that the floor had halved). So with
+  // `absolute_priors` the references' measurements enter the averaging
+  // (`references`, AddAbsoluteReference), and without, such loops are not used while
   // `keep_absolute_corrections` is on.
   struct Measurement {
     SO3d to_from_from;
     double sigma_deg = 0.0;
+  };
+  // An absolute reference's measurement of a keyframe's world rotation, on
+  // the world axes it fixes (a symmetric projection: across gravity for a
+  // floor, all three for a Manhattan frame), with its sigma [deg].
+  struct AbsoluteReference {
+    SO3d world_from_keyframe;
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+    double sigma_deg = 1.0;
   };
   using LoopMeasurer = std::function<std::optional<Measurement>(int old_id)>;
   std::optional<Correction> AddKeyframe(int id, double timestamp_s, const cv::Mat& image,
@@ -146,7 +169,12 @@ class LocalLoopCloser {
                                         const SO3d& world_from_keyframe,
                                         std::optional<int> parent_id,
                                         const LoopMeasurer& measure_loop = nullptr,
-                                        bool absolutely_corrected = false);
+                                        bool absolutely_corrected = false,
+                                        const std::vector<AbsoluteReference>& references = {});
+
+  // A measurement of keyframe `id`'s world rotation for the averaging
+  // (absolute_priors); false when the keyframe is not in the window.
+  bool AddAbsoluteReference(int id, const AbsoluteReference& reference);
 
   // Forgets every keyframe (a new segment with a map of its own).
   void Reset();
@@ -164,6 +192,7 @@ class LocalLoopCloser {
     // Of the odometry chain from the first keyframe of the graph [deg^2].
     double chain_variance = 0.0;
     bool absolutely_corrected = false;
+    std::vector<AbsoluteReference> absolute{};
   };
   struct Edge {
     int from = -1;  // Node ids; j_from_i maps camera `from` to camera `to`.

@@ -194,9 +194,10 @@ struct ChainResult {
   std::vector<SO3d> corrected;
   LoopClosureStats stats;
 };
-ChainResult RunChain(const LoopClosureOptions& options, const std::vector<double>& truth_yaw_deg,
-                     const std::vector<double>& odometry_yaw_deg,
-                     const std::vector<bool>& absolutely_corrected = {}) {
+ChainResult RunChain(
+    const LoopClosureOptions& options, const std::vector<double>& truth_yaw_deg,
+    const std::vector<double>& odometry_yaw_deg,
+    const std::vector<std::vector<LocalLoopCloser::AbsoluteReference>>& absolute = {}) {
   const cv::Mat image = View(Panorama(), SO3d());
   const IntensityHistogram histogram = ComputeHistogram(image);
   LocalLoopCloser closer(options, TestCamera());
@@ -211,10 +212,16 @@ ChainResult RunChain(const LoopClosureOptions& options, const std::vector<double
       return std::optional<LocalLoopCloser::Measurement>(
           {Yaw(truth_yaw_deg[k]).inverse() * Yaw(truth_yaw_deg[static_cast<size_t>(old_id)]), 0.4});
     };
-    const bool corrected = k < absolutely_corrected.size() && absolutely_corrected[k];
+    // The references measure the rotation as given (the correction's result).
+    std::vector<LocalLoopCloser::AbsoluteReference> references =
+        k < absolute.size() ? absolute[k] : std::vector<LocalLoopCloser::AbsoluteReference>{};
+    for (LocalLoopCloser::AbsoluteReference& reference : references) {
+      reference.world_from_keyframe = input;
+    }
     const std::optional<LocalLoopCloser::Correction> correction = closer.AddKeyframe(
         static_cast<int>(k), 0.5 * static_cast<double>(k), image, histogram, input,
-        k == 0 ? std::nullopt : std::optional<int>(static_cast<int>(k) - 1), measurer, corrected);
+        k == 0 ? std::nullopt : std::optional<int>(static_cast<int>(k) - 1), measurer,
+        !references.empty(), references);
     if (!correction) continue;
     for (const auto& [id, rotation] : correction->world_from_keyframe) {
       result.corrected[static_cast<size_t>(id)] = rotation;
@@ -264,18 +271,55 @@ TEST(LocalLoopCloser, ALoopFarOutsideBothSigmasIsRefused) {
   EXPECT_NEAR(YawErrorDeg(result.corrected.back(), 0.0), 2.5, 1e-9);
 }
 
-TEST(LocalLoopCloser, LoopsOverAnAbsoluteCorrectionAreNotUsed) {
+// Keyframe 3 of the glance corrected by an absolute reference on `axes`.
+std::vector<std::vector<LocalLoopCloser::AbsoluteReference>> CorrectedAt3(
+    const Eigen::Matrix3d& axes) {
+  std::vector<std::vector<LocalLoopCloser::AbsoluteReference>> absolute(5);
+  absolute[3].push_back({SO3d(), axes, 0.5});
+  return absolute;
+}
+
+// Across gravity (the yaw axis, y): what a floor fixes.
+Eigen::Matrix3d FloorAxes() {
+  return Eigen::Matrix3d::Identity() -
+         Eigen::Vector3d::UnitY() * Eigen::Vector3d::UnitY().transpose();
+}
+
+TEST(LocalLoopCloser, LoopsOverAnAbsoluteCorrectionAreNotUsedWithoutPriors) {
   // The glance again, with the floor or the edges correcting keyframe 3:
   // the chain is no longer odometry alone, and a loop would undo that
   // correction.
-  const std::vector<bool> corrected = {false, false, false, true, false};
-  const ChainResult kept = RunChain(LoopsOn(), kGlanceTruth, kGlanceOdometry, corrected);
+  LoopClosureOptions options = LoopsOn();
+  options.absolute_priors = false;
+  const ChainResult kept =
+      RunChain(options, kGlanceTruth, kGlanceOdometry, CorrectedAt3(Eigen::Matrix3d::Identity()));
   EXPECT_EQ(kept.stats.loops, 0);
   EXPECT_EQ(kept.stats.averagings, 0);
-  LoopClosureOptions options = LoopsOn();
   options.keep_absolute_corrections = false;
-  const ChainResult overridden = RunChain(options, kGlanceTruth, kGlanceOdometry, corrected);
+  const ChainResult overridden =
+      RunChain(options, kGlanceTruth, kGlanceOdometry, CorrectedAt3(Eigen::Matrix3d::Identity()));
   EXPECT_GT(overridden.stats.averagings, 0);
+}
+
+TEST(LocalLoopCloser, AbsolutePriorsHoldTheirAxesAndLetLoopsCorrectTheRest) {
+  // A floor at keyframe 3 fixes the tilt only: the loops correct the yaw
+  // the glance over-rotated, as they do with no correction.
+  const ChainResult floor =
+      RunChain(LoopsOn(), kGlanceTruth, kGlanceOdometry, CorrectedAt3(FloorAxes()));
+  EXPECT_GT(floor.stats.loops, 0);
+  EXPECT_GT(floor.stats.averagings, 0);
+  EXPECT_LT(YawErrorDeg(floor.corrected.back(), 0.0), 0.15);
+  // A Manhattan frame at keyframe 3 fixes its yaw too, at the odometry's
+  // 1 deg (sigma 0.5 deg, against two loops of 0.4 deg there and more
+  // later): it holds keyframe 3 back, several times as far off as the loops
+  // alone leave it, and the loops still correct most of the degree.
+  const ChainResult edges =
+      RunChain(LoopsOn(), kGlanceTruth, kGlanceOdometry, CorrectedAt3(Eigen::Matrix3d::Identity()));
+  EXPECT_GT(edges.stats.averagings, 0);
+  const double free_deg = YawErrorDeg(floor.corrected[3], 0.0);
+  const double held_deg = YawErrorDeg(edges.corrected[3], 0.0);
+  EXPECT_GT(held_deg, 3.0 * free_deg + 0.05) << "free " << free_deg;
+  EXPECT_LT(held_deg, 0.5);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <queue>
 #include <sstream>
 #include <tuple>
@@ -127,6 +128,110 @@ class LaplacianSolver {
   std::vector<int> index_;  // Camera -> row of the reduced Laplacian (-1 for the gauge).
   Eigen::SparseMatrix<double> laplacian_;
   std::vector<Slots> slots_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+};
+
+// The step with priors: the same system in 3 x 3 blocks, since a prior's
+// axes couple the three coordinates of its camera. A prior's error is
+// r_p = P Log(Exp(-x_i) B), B = R_i^-1 R_prior, b_p = Log(B), P its axes;
+// to first order r_p = P (b_p - Jl^-1(b_p) x_i) (SO3d's left Jacobian), so
+// the Gauss-Newton step adds M^T M to camera i's block and M^T P b_p to its
+// right-hand side, M = P Jl^-1(b_p). (For P = I this is x_i = b_p, as for
+// an edge: Jl(b) b = b. With a projection the Jacobian matters: without it
+// the iteration stops short of the cost's minimum.)
+class BlockSolver {
+ public:
+  BlockSolver(const std::vector<RelativeRotation>& edges, const std::vector<RotationPrior>& priors,
+              int num_cameras, int gauge)
+      : edges_(edges), priors_(priors), num_cameras_(num_cameras), gauge_(gauge) {
+    index_.assign(num_cameras, -1);
+    int next = 0;
+    for (int c = 0; c < num_cameras; ++c) {
+      if (c != gauge) index_[c] = next++;
+    }
+    size_ = 3 * (num_cameras - 1);
+    jacobians_.assign(priors.size(), Eigen::Matrix3d::Identity());
+    Fill(std::vector<double>(edges.size(), 0.0), std::vector<double>(priors.size(), 0.0));
+    ldlt_.analyzePattern(matrix_);
+  }
+
+  // As LaplacianSolver::Solve, with `prior_errors` b_p and `prior_weights`.
+  bool Solve(const std::vector<double>& weights, const std::vector<Eigen::Vector3d>& errors,
+             const std::vector<double>& prior_weights,
+             const std::vector<Eigen::Vector3d>& prior_errors,
+             std::vector<Eigen::Vector3d>* steps) {
+    for (size_t p = 0; p < priors_.size(); ++p) {
+      jacobians_[p] = priors_[p].axes * SO3d::LeftJacobianInverse(prior_errors[p]);
+    }
+    Fill(weights, prior_weights);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(size_);
+    for (size_t e = 0; e < edges_.size(); ++e) {
+      const int a = index_[edges_[e].i];
+      const int b = index_[edges_[e].j];
+      if (a >= 0) rhs.segment<3>(3 * a) -= weights[e] * errors[e];
+      if (b >= 0) rhs.segment<3>(3 * b) += weights[e] * errors[e];
+    }
+    for (size_t p = 0; p < priors_.size(); ++p) {
+      const int a = index_[priors_[p].camera];
+      if (a >= 0) {
+        rhs.segment<3>(3 * a) +=
+            prior_weights[p] * (jacobians_[p].transpose() * (priors_[p].axes * prior_errors[p]));
+      }
+    }
+    ldlt_.factorize(matrix_);
+    if (ldlt_.info() != Eigen::Success) return false;
+    const Eigen::VectorXd solution = ldlt_.solve(rhs);
+    if (ldlt_.info() != Eigen::Success || !solution.allFinite()) return false;
+    steps->assign(num_cameras_, Eigen::Vector3d::Zero());
+    for (int c = 0; c < num_cameras_; ++c) {
+      if (c != gauge_) (*steps)[c] = solution.segment<3>(3 * index_[c]);
+    }
+    return true;
+  }
+
+ private:
+  // The matrix from its triplets; every full 3 x 3 diagonal block is
+  // listed, zeros included, so the pattern never changes.
+  void Fill(const std::vector<double>& weights, const std::vector<double>& prior_weights) {
+    triplets_.clear();
+    std::vector<Eigen::Matrix3d> diagonal(static_cast<size_t>(num_cameras_),
+                                          Eigen::Matrix3d::Zero());
+    for (size_t e = 0; e < edges_.size(); ++e) {
+      const double w = weights[e];
+      const int a = index_[edges_[e].i];
+      const int b = index_[edges_[e].j];
+      diagonal[edges_[e].i].diagonal().array() += w;
+      diagonal[edges_[e].j].diagonal().array() += w;
+      if (a >= 0 && b >= 0) {
+        for (int k = 0; k < 3; ++k) {
+          triplets_.emplace_back(3 * a + k, 3 * b + k, -w);
+          triplets_.emplace_back(3 * b + k, 3 * a + k, -w);
+        }
+      }
+    }
+    for (size_t p = 0; p < priors_.size(); ++p) {
+      diagonal[priors_[p].camera] += prior_weights[p] * jacobians_[p].transpose() * jacobians_[p];
+    }
+    for (int c = 0; c < num_cameras_; ++c) {
+      const int a = index_[c];
+      if (a < 0) continue;
+      for (int r = 0; r < 3; ++r) {
+        for (int k = 0; k < 3; ++k) triplets_.emplace_back(3 * a + r, 3 * a + k, diagonal[c](r, k));
+      }
+    }
+    matrix_.resize(size_, size_);
+    matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+  }
+
+  const std::vector<RelativeRotation>& edges_;
+  const std::vector<RotationPrior>& priors_;
+  int num_cameras_;
+  int gauge_;
+  int size_ = 0;
+  std::vector<int> index_;                  // Camera -> block row (-1 for the gauge).
+  std::vector<Eigen::Matrix3d> jacobians_;  // M of each prior, at the current estimate.
+  std::vector<Eigen::Triplet<double>> triplets_;
+  Eigen::SparseMatrix<double> matrix_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
 };
 
@@ -346,6 +451,13 @@ std::vector<double> RelativeRotationResidualsDeg(const std::vector<RelativeRotat
 StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRotation>& edges,
                                                    const std::vector<SO3d>& initial_cam_from_world,
                                                    const RotationAveragingOptions& options) {
+  return AverageRotations(edges, {}, initial_cam_from_world, options);
+}
+
+StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRotation>& edges,
+                                                   const std::vector<RotationPrior>& priors,
+                                                   const std::vector<SO3d>& initial_cam_from_world,
+                                                   const RotationAveragingOptions& options) {
   const auto start_time = std::chrono::steady_clock::now();
   std::string why;
   if (!options.Check(&why)) return InvalidArgumentError("rotation averaging options: " + why);
@@ -368,6 +480,20 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
   }
   std::vector<SO3d>& cam_from_world = result.cam_from_world;
   const int num_cameras = static_cast<int>(cam_from_world.size());
+  for (size_t p = 0; p < priors.size(); ++p) {
+    const RotationPrior& prior = priors[p];
+    const std::string name = "prior " + std::to_string(p);
+    if (prior.camera < 0 || prior.camera >= num_cameras) {
+      return InvalidArgumentError(name + ": camera " + std::to_string(prior.camera) +
+                                  " out of range (" + std::to_string(num_cameras) + " cameras)");
+    }
+    if (!(prior.weight > 0.0) || !std::isfinite(prior.weight)) {
+      return InvalidArgumentError(name + ": weight must be positive and finite");
+    }
+    if (!prior.cam_from_world.quaternion().coeffs().allFinite() || !prior.axes.allFinite()) {
+      return InvalidArgumentError(name + ": rotation or axes not finite");
+    }
+  }
   RotationAveragingSummary& summary = result.summary;
   summary.num_cameras = num_cameras;
   summary.num_edges = static_cast<int>(edges.size());
@@ -381,7 +507,18 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
       residuals[e] = errors[e].norm();
     }
   };
-  relinearise();
+  const size_t num_priors = priors.size();
+  std::vector<Eigen::Vector3d> prior_errors(num_priors);
+  std::vector<double> prior_residuals(num_priors);  // [rad]
+  auto relinearise_all = [&]() {
+    relinearise();
+    for (size_t p = 0; p < num_priors; ++p) {
+      prior_errors[p] =
+          (cam_from_world[priors[p].camera].inverse() * priors[p].cam_from_world).Log();
+      prior_residuals[p] = (priors[p].axes * prior_errors[p]).norm();
+    }
+  };
+  relinearise_all();
   summary.initial_median_residual_deg = kDegPerRad * Median(residuals);
 
   const double sigma = options.robust_sigma_deg / kDegPerRad;
@@ -395,7 +532,10 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
 
   if (num_cameras > 1) {
     LaplacianSolver solver(edges, num_cameras, options.gauge);
+    std::optional<BlockSolver> block_solver;
+    if (num_priors > 0) block_solver.emplace(edges, priors, num_cameras, options.gauge);
     std::vector<double> weights(num_edges);
+    std::vector<double> prior_weights(num_priors);
     std::vector<Eigen::Vector3d> steps;
     // Reweighted steps until one moves no camera by more than `stop` or the
     // iterations run out; counts them in *iterations.
@@ -407,7 +547,13 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
         for (size_t e = 0; e < num_edges; ++e) {
           weights[e] = edges[e].weight * weight_of(residuals[e]);
         }
-        if (!solver.Solve(weights, errors, &steps)) {
+        for (size_t p = 0; p < num_priors; ++p) {
+          prior_weights[p] = priors[p].weight * weight_of(prior_residuals[p]);
+        }
+        const bool solved =
+            block_solver ? block_solver->Solve(weights, errors, prior_weights, prior_errors, &steps)
+                         : solver.Solve(weights, errors, &steps);
+        if (!solved) {
           return InternalError("rotation averaging: the reweighted system is singular");
         }
         double largest = 0.0;
@@ -415,7 +561,7 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
           cam_from_world[c] = cam_from_world[c] * SO3d::Exp(steps[c]);
           largest = std::max(largest, steps[c].norm());
         }
-        relinearise();
+        relinearise_all();
         ++*iterations;
         if (largest < stop) return true;
       }
@@ -442,7 +588,7 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
         const int reseated = ReseatCameras(edges, residuals, sigma, options.gauge, &cam_from_world);
         if (reseated == 0) break;
         summary.reseated_cameras += reseated;
-        relinearise();
+        relinearise_all();
         int more = 0;
         irls = run_phase(options.max_irls_iterations, robust_weight, tolerance, &more);
         if (!irls.ok()) return irls.status();
@@ -460,6 +606,10 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
     result.edge_weights[e] = robust_weight(residuals[e]);
     result.edge_residuals_deg[e] = kDegPerRad * residuals[e];
     if (residuals[e] > sigma) ++summary.outlier_edges;
+  }
+  result.prior_residuals_deg.resize(num_priors);
+  for (size_t p = 0; p < num_priors; ++p) {
+    result.prior_residuals_deg[p] = kDegPerRad * prior_residuals[p];
   }
   summary.final_median_residual_deg = kDegPerRad * Median(residuals);
   summary.time_s =

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <Eigen/Core>
+
 #include <string>
 #include <vector>
 
@@ -64,6 +66,19 @@ struct RelativeRotation {
   double weight = 1.0;  // Confidence (> 0), e.g. an inverse variance; scales the robust weight.
 };
 
+// An absolute measurement of camera `camera`'s rotation (a floor's tilt, a
+// Manhattan frame), on the world-frame axes `axes` projects onto: the cost
+// gets w rho(|axes Log(R_i^-1 R_prior)|), the prior's error in the
+// perturbation x_i of the header, as if it were an edge from a fixed world
+// camera. A floor fixes the two axes across gravity (axes = I - g g^T), a
+// Manhattan frame all three (axes = I).
+struct RotationPrior {
+  int camera = 0;
+  SO3d cam_from_world;                                 // The measured rotation.
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // Symmetric projection (world frame).
+  double weight = 1.0;                                 // As RelativeRotation::weight.
+};
+
 enum class RotationLoss {
   kL2,            // Least squares on the Lie-algebra residuals.
   kGemanMcClure,  // rho(r) = sigma^2 r^2 / (sigma^2 + r^2).
@@ -117,7 +132,8 @@ struct RotationAveragingSummary {
 struct RotationAveragingResult {
   std::vector<SO3d> cam_from_world;  // One per camera; cam_from_world[gauge] is the initial one.
   std::vector<double> edge_weights;  // The final robust weight of each edge in (0, 1] (no w_e).
-  std::vector<double> edge_residuals_deg;  // The final d(R_j R_i^-1, R_ij) of each edge [deg].
+  std::vector<double> edge_residuals_deg;   // The final d(R_j R_i^-1, R_ij) of each edge [deg].
+  std::vector<double> prior_residuals_deg;  // The final |axes Log(R_i^-1 R_prior)| [deg].
   RotationAveragingSummary summary;
 };
 
@@ -129,6 +145,17 @@ struct RotationAveragingResult {
 // gauge camera (the message names them); kInternal when a reweighted
 // system cannot be factorised (weights underflowing on a degenerate graph).
 StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRotation>& edges,
+                                                   const std::vector<SO3d>& initial_cam_from_world,
+                                                   const RotationAveragingOptions& options);
+
+// The same with absolute priors on some cameras, weighted and robustified
+// like the edges in every phase (the re-seating looks at edges only). The
+// gauge camera stays fixed, so its priors do nothing. Each step then solves
+// a 3n x 3n system: a prior couples the three axes of its camera. Errors as
+// above, and kInvalidArgument for a prior on no camera, with a
+// non-positive weight or a non-finite rotation or axes.
+StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRotation>& edges,
+                                                   const std::vector<RotationPrior>& priors,
                                                    const std::vector<SO3d>& initial_cam_from_world,
                                                    const RotationAveragingOptions& options);
 

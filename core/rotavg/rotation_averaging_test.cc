@@ -226,6 +226,135 @@ std::string ErrorOf(const std::vector<RelativeRotation>& edges, const std::vecto
   return result.status().message();
 }
 
+// A chain 0 - 1 - 2 measured exactly, and camera 2's prior off the truth
+// by (2, 3, 5) deg on the world axes; the prior fixes the axes across
+// gravity (world y) only.
+struct PriorChain {
+  std::vector<SO3d> truth;
+  std::vector<RelativeRotation> edges;
+  RotationPrior prior;
+  Eigen::Vector3d offset = Eigen::Vector3d(2.0, 3.0, 5.0) * kDeg;
+};
+
+PriorChain MakePriorChain(double prior_weight) {
+  PriorChain chain;
+  chain.truth = {SO3d(), SO3d::Exp(Eigen::Vector3d(0.1, 0.4, -0.2)),
+                 SO3d::Exp(Eigen::Vector3d(-0.3, 0.9, 0.1))};
+  for (int c = 0; c + 1 < 3; ++c) {
+    chain.edges.push_back({c, c + 1, chain.truth[c + 1] * chain.truth[c].inverse(), 1.0});
+  }
+  chain.prior.camera = 2;
+  chain.prior.cam_from_world = chain.truth[2] * SO3d::Exp(chain.offset);
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  chain.prior.axes = Eigen::Matrix3d::Identity() - up * up.transpose();
+  chain.prior.weight = prior_weight;
+  return chain;
+}
+
+// The L2 cost of the header with the priors (the linearised problem's
+// objective), to check the solution against numerically.
+double L2Cost(const std::vector<RelativeRotation>& edges, const std::vector<RotationPrior>& priors,
+              const std::vector<SO3d>& cam_from_world) {
+  double cost = 0.0;
+  for (const RelativeRotation& e : edges) {
+    cost += e.weight *
+            (cam_from_world[e.j].inverse() * e.j_from_i * cam_from_world[e.i]).Log().squaredNorm();
+  }
+  for (const RotationPrior& p : priors) {
+    cost += p.weight *
+            (p.axes * (cam_from_world[p.camera].inverse() * p.cam_from_world).Log()).squaredNorm();
+  }
+  return cost;
+}
+
+TEST(AverageRotations, PriorPullsOnlyAlongItsAxes) {
+  const PriorChain chain = MakePriorChain(1e6);
+  RotationAveragingOptions options;
+  options.loss = RotationLoss::kL2;
+  StatusOr<RotationAveragingResult> result =
+      AverageRotations(chain.edges, {chain.prior}, chain.truth, options);
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  // A strong prior moves camera 2 to it across gravity; about gravity the
+  // chain alone decides, so the truth stays.
+  // (To first order: the prior's offset across gravity, none about it; the
+  // 5.4 deg offset mixes the axes by about 0.1 deg.)
+  const Eigen::Vector3d moved = (chain.truth[2].inverse() * result->cam_from_world[2]).Log();
+  EXPECT_NEAR(moved.x(), chain.offset.x(), 0.2 * kDeg);
+  EXPECT_NEAR(moved.z(), chain.offset.z(), 0.2 * kDeg);
+  EXPECT_NEAR(moved.y(), 0.0, 0.2 * kDeg);  // A prior on all axes: 3 deg.
+  ASSERT_EQ(result->prior_residuals_deg.size(), 1u);
+  EXPECT_LT(result->prior_residuals_deg[0], 0.01);
+  // The same prior on all three axes takes the turn about gravity too.
+  PriorChain full = chain;
+  full.prior.axes.setIdentity();
+  result = AverageRotations(full.edges, {full.prior}, full.truth, options);
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_NEAR((full.truth[2].inverse() * result->cam_from_world[2]).Log().y(), full.offset.y(),
+              0.01 * kDeg);
+  // The gauge stays.
+  EXPECT_LT(AngularDistance(result->cam_from_world[0], chain.truth[0]), 1e-12);
+}
+
+TEST(AverageRotations, PriorSolutionIsAStationaryPointOfTheCost) {
+  // Equal weights: the solution lies between chain and prior, where no
+  // small turn of a camera lowers the cost (a numeric check of the step's
+  // linearisation).
+  const PriorChain chain = MakePriorChain(1.0);
+  RotationAveragingOptions options;
+  options.loss = RotationLoss::kL2;
+  options.tolerance_deg = 1e-7;
+  StatusOr<RotationAveragingResult> result =
+      AverageRotations(chain.edges, {chain.prior}, chain.truth, options);
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  const std::vector<SO3d>& solution = result->cam_from_world;
+  const Eigen::Vector3d moved = (chain.truth[2].inverse() * solution[2]).Log();
+  EXPECT_GT(moved.x(), 0.1 * chain.offset.x());
+  EXPECT_LT(moved.x(), 0.9 * chain.offset.x());
+  const double cost = L2Cost(chain.edges, {chain.prior}, solution);
+  const double h = 1e-4;
+  for (int c = 1; c < 3; ++c) {
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double sign : {-1.0, 1.0}) {
+        std::vector<SO3d> turned = solution;
+        turned[c] = turned[c] * SO3d::Exp(sign * h * Eigen::Vector3d::Unit(axis));
+        const double change = L2Cost(chain.edges, {chain.prior}, turned) - cost;
+        // Second order only: a gradient g would change it by about g h.
+        EXPECT_GT(change, -1e-10) << "camera " << c << " axis " << axis;
+        EXPECT_LT(change, 10.0 * h * h) << "camera " << c << " axis " << axis;
+      }
+    }
+  }
+}
+
+TEST(AverageRotations, PriorsWithTheRobustLossIgnoreAWrongPrior) {
+  // A prior 40 deg off against a chain of exact edges is an outlier for
+  // Geman-McClure (sigma 5 deg): the chain stays.
+  PriorChain chain = MakePriorChain(1.0);
+  chain.prior.cam_from_world = chain.truth[2] * SO3d::Exp(Eigen::Vector3d(40.0 * kDeg, 0, 0));
+  chain.prior.axes.setIdentity();
+  chain.edges.push_back({0, 2, chain.truth[2] * chain.truth[0].inverse(), 1.0});
+  StatusOr<RotationAveragingResult> result =
+      AverageRotations(chain.edges, {chain.prior}, chain.truth, {});
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_LT(AngularDistance(result->cam_from_world[2], chain.truth[2]) / kDeg, 1.0);
+  EXPECT_GT(result->prior_residuals_deg[0], 39.0);
+}
+
+TEST(AverageRotations, RejectsBadPriors) {
+  const PriorChain chain = MakePriorChain(1.0);
+  RotationPrior bad = chain.prior;
+  bad.camera = 3;
+  StatusOr<RotationAveragingResult> result = AverageRotations(chain.edges, {bad}, chain.truth, {});
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(result.status().message().find("prior 0: camera 3 out of range"), std::string::npos)
+      << result.status().message();
+  bad = chain.prior;
+  bad.weight = 0.0;
+  result = AverageRotations(chain.edges, {bad}, chain.truth, {});
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(result.status().message().find("weight"), std::string::npos);
+}
+
 TEST(AverageRotations, RejectsBadInput) {
   auto make_edge = [](int i, int j) {
     RelativeRotation edge;

@@ -190,6 +190,7 @@ double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 SO3d FloorTiltTracker::Update(const Eigen::Vector3d& floor_down) {
   constexpr double kRad = M_PI / 180.0;
+  last_measured_turn_.reset();
   if (reference_count_ < options_.reference_floors) {
     reference_ += floor_down.normalized();
     ++reference_count_;
@@ -200,6 +201,9 @@ SO3d FloorTiltTracker::Update(const Eigen::Vector3d& floor_down) {
   const double max_angle =
       gate_.Update(angle, AngleBetween(floor_down, last_off_) <= options_.agree_deg * kRad);
   if (gate_.run() > 0) last_off_ = floor_down;
+  if (angle <= max_angle) {
+    last_measured_turn_ = FloorTiltCorrection(floor_down, reference_, 1.0, 0.0, max_angle);
+  }
   const bool beyond = angle > options_.deadband_deg * kRad;
   const bool agrees = AngleBetween(floor_down, last_beyond_) <= options_.agree_deg * kRad;
   beyond_run_ = !beyond ? 0 : (beyond_run_ > 0 && agrees ? beyond_run_ + 1 : 1);

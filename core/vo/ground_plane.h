@@ -114,7 +114,15 @@ class FloorTiltTracker {
   SO3d Update(const Eigen::Vector3d& floor_down);
 
   double last_angle_deg() const { return last_angle_deg_; }  // Of the last floor.
-  int off_run() const { return gate_.run(); }                // Floors in a row beyond max_deg.
+  // The reference's down direction in the world (unit; zero while it forms).
+  Eigen::Vector3d reference_down() const {
+    return reference_count_ > 0 ? reference_.normalized() : Eigen::Vector3d::Zero();
+  }
+  // The whole turn (no gain, no deadband, no confirmation of small angles)
+  // that the last floor asks of its keyframe's world rotation, when it was
+  // within the largest angle taken: a measurement of the keyframe's tilt.
+  const std::optional<SO3d>& last_measured_turn() const { return last_measured_turn_; }
+  int off_run() const { return gate_.run(); }  // Floors in a row beyond max_deg.
 
  private:
   FloorTiltOptions options_;
@@ -125,6 +133,7 @@ class FloorTiltTracker {
   Eigen::Vector3d last_beyond_ = Eigen::Vector3d::UnitY();  // The last beyond the deadband.
   int beyond_run_ = 0;  // Floors in a row beyond the deadband, agreeing.
   double last_angle_deg_ = 0.0;
+  std::optional<SO3d> last_measured_turn_;
 };
 
 }  // namespace ego

@@ -201,6 +201,30 @@ TEST(GroundPlane, FloorTiltTrackerCorrectsAConfirmedLargeTilt) {
   EXPECT_FALSE(bad.Check(&why));
 }
 
+TEST(GroundPlane, FloorTiltTrackerReportsEachFloorAsAMeasurement) {
+  FloorTiltOptions options;  // Deadband 1.5, gate 5, confirm_small 2, gain 0.3.
+  FloorTiltTracker tracker(options);
+  // None while the reference forms.
+  for (int k = 0; k < options.reference_floors; ++k) {
+    tracker.Update(DownTilted(0.0));
+    EXPECT_FALSE(tracker.last_measured_turn().has_value());
+  }
+  // A floor inside the deadband, or one not yet confirmed, corrects nothing
+  // but still measures the whole tilt.
+  for (double deg : {1.0, 3.5}) {
+    EXPECT_LT(AngleDeg(tracker.Update(DownTilted(deg))), 1e-15);
+    ASSERT_TRUE(tracker.last_measured_turn().has_value()) << deg;
+    EXPECT_NEAR(AngleDeg(*tracker.last_measured_turn()), deg, 1e-9);
+    // It turns the floor onto the reference.
+    const Eigen::Vector3d turned = tracker.last_measured_turn()->matrix() * DownTilted(deg);
+    EXPECT_LT(std::acos(std::clamp(turned.normalized().dot(tracker.reference_down()), -1.0, 1.0)),
+              1e-9);
+  }
+  // A floor beyond the gate, not confirmed, measures nothing.
+  tracker.Update(DownTilted(20.0));
+  EXPECT_FALSE(tracker.last_measured_turn().has_value());
+}
+
 TEST(GroundPlane, OptionsAreChecked) {
   GroundPlaneOptions options;
   std::string why;

@@ -239,6 +239,7 @@ SO3d NearestManhattanSymmetry(const SO3d& cam_from_manhattan, const SO3d& world_
 }
 
 SO3d ManhattanTracker::Update(const SO3d& world_from_cam, const SO3d& cam_from_manhattan) {
+  last_measured_.reset();
   if (reference_count_ < options_.reference_keyframes) {
     const SO3d world_from_manhattan = world_from_cam * cam_from_manhattan;
     if (reference_count_ == 0) first_ = world_from_manhattan;
@@ -262,6 +263,7 @@ SO3d ManhattanTracker::Update(const SO3d& world_from_cam, const SO3d& cam_from_m
   const double max_angle =
       gate_.Update(angle, (error * last_off_.inverse()).Log().norm() <= options_.agree_deg * kRad);
   if (gate_.run() > 0) last_off_ = error;
+  if (angle <= max_angle) last_measured_ = measured;
   const double deadband = options_.deadband_deg * kRad;
   SO3d correction;
   if (angle > deadband && angle <= max_angle) {

@@ -132,6 +132,9 @@ class ManhattanTracker {
 
   bool has_reference() const { return reference_count_ >= options_.reference_keyframes; }
   double last_angle_deg() const { return last_angle_deg_; }  // Of the last measurement.
+  // The world rotation of the last keyframe its edges say (no gain, no
+  // deadband), when within the largest angle taken: a measurement of it.
+  const std::optional<SO3d>& last_measured() const { return last_measured_; }
   int off_run() const { return gate_.run(); }
 
  private:
@@ -143,6 +146,7 @@ class ManhattanTracker {
   ConfirmationGate gate_;
   SO3d last_off_;  // The estimate's error (world, left) of the last one beyond max_deg.
   double last_angle_deg_ = 0.0;
+  std::optional<SO3d> last_measured_;
 };
 
 }  // namespace ego

@@ -128,14 +128,20 @@ TEST(Manhattan, TrackerCorrectsDriftAndWaitsForConfirmationBeyondTheGate) {
   const double expected = options.gain * (3.0 - options.deadband_deg);
   EXPECT_NEAR(correction.Log().norm() / kRad, expected, 1e-6);
   EXPECT_NEAR(AngleDeg(correction * estimate, truth), 3.0 - expected, 1e-6);
-  // Within the deadband: nothing.
+  // The measurement is the rotation the edges say, whatever the gain.
+  ASSERT_TRUE(tracker.last_measured().has_value());
+  EXPECT_LT(AngleDeg(*tracker.last_measured(), truth), 1e-9);
+  // Within the deadband: nothing, though still measured.
   const SO3d close = SO3d::Exp(Eigen::Vector3d(0.2, 0.0, 0.0) * kRad) * truth;
   EXPECT_LT(tracker.Update(close, seen(truth)).Log().norm(), 1e-12);
+  ASSERT_TRUE(tracker.last_measured().has_value());
+  EXPECT_LT(AngleDeg(*tracker.last_measured(), truth), 1e-9);
   // 12 deg off: taken only from the confirm_keyframes-th agreeing one in a row.
   const SO3d far = SO3d::Exp(Eigen::Vector3d(12.0, 0.0, 0.0) * kRad) * truth;
   ASSERT_GE(options.confirm_keyframes, 2);
   for (int i = 1; i < options.confirm_keyframes; ++i) {
     EXPECT_LT(tracker.Update(far, seen(truth)).Log().norm(), 1e-12);
+    EXPECT_FALSE(tracker.last_measured().has_value());  // Not confirmed: no measurement.
   }
   EXPECT_NEAR(tracker.Update(far, seen(truth)).Log().norm() / kRad,
               options.gain * (12.0 - options.deadband_deg), 1e-6);
