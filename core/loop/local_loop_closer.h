@@ -98,8 +98,12 @@ struct LoopClosureOptions {
   // Rotation averaging runs when a loop is accepted whose chain is less
   // certain than the loop by this factor of variance: then the loop knows
   // better than the odometry; a loop over a well-measured chain would only
-  // add its own noise to it (it stays in the graph for later runs).
-  double min_chain_to_loop_variance = 1.0;
+  // add its own noise to it (it stays in the graph for later runs). 0:
+  // at every accepted loop. With the absolute priors that is the default:
+  // the averaging then also brings in the floors' and edges' measurements,
+  // and the loops tie them together (docs/egomotion.md, "Absolute priors in
+  // the averaging": sharp_turns seed 4 0.385 -> 0.091 deg RMS).
+  double min_chain_to_loop_variance = 0.0;
   double min_2d_sigma_deg = 0.5;
   double sigma_2d_factor = 4.0;  // Applied to the 2D estimate's own sigma [1].
   PairwiseRotationOptions pairwise;

@@ -252,12 +252,21 @@ TEST(LocalLoopCloser, ALoopOverAFastTurnCorrectsIt) {
 
 TEST(LocalLoopCloser, ALoopOverASlowChainLeavesIt) {
   // The same 1 deg of disagreement over a slow sweep: the odometry's chain
-  // (0.005 deg a deg of turn) is better than the loop (0.4 deg), so the
-  // loop joins the graph without triggering averaging.
-  const ChainResult result = RunChain(LoopsOn(), {0, 5, 10, 5, 0}, {0, 5.25, 10.5, 5.75, 1.0});
+  // (0.005 deg a deg of turn) is better than the loop (0.4 deg), so with
+  // min_chain_to_loop_variance 1 the loop joins the graph without
+  // triggering averaging; with 0 (the default) averaging runs and keeps
+  // most of the chain.
+  LoopClosureOptions options = LoopsOn();
+  options.min_chain_to_loop_variance = 1.0;
+  const ChainResult result = RunChain(options, {0, 5, 10, 5, 0}, {0, 5.25, 10.5, 5.75, 1.0});
   EXPECT_GT(result.stats.loops, 0);
   EXPECT_EQ(result.stats.averagings, 0);
   EXPECT_NEAR(YawErrorDeg(result.corrected.back(), 0.0), 1.0, 1e-9);
+  const ChainResult averaged = RunChain(LoopsOn(), {0, 5, 10, 5, 0}, {0, 5.25, 10.5, 5.75, 1.0});
+  EXPECT_GT(averaged.stats.averagings, 0);
+  const double averaged_deg = YawErrorDeg(averaged.corrected.back(), 0.0);
+  EXPECT_LT(averaged_deg, 1.0 - 1e-3);
+  EXPECT_GT(averaged_deg, 0.9);
 }
 
 TEST(LocalLoopCloser, ALoopFarOutsideBothSigmasIsRefused) {
@@ -267,8 +276,8 @@ TEST(LocalLoopCloser, ALoopFarOutsideBothSigmasIsRefused) {
   const ChainResult result = RunChain(LoopsOn(), {0, 5, 10, 5, 0}, {0, 5, 10, 5, 2.5});
   EXPECT_EQ(result.stats.loops, 1);
   EXPECT_GT(result.stats.rejected, 0);
-  EXPECT_EQ(result.stats.averagings, 0);
-  EXPECT_NEAR(YawErrorDeg(result.corrected.back(), 0.0), 2.5, 1e-9);
+  // The refused loop moves nothing (the agreeing one may run the averaging).
+  EXPECT_NEAR(YawErrorDeg(result.corrected.back(), 0.0), 2.5, 1e-6);
 }
 
 // Keyframe 3 of the glance corrected by an absolute reference on `axes`.
