@@ -99,11 +99,12 @@ struct LoopClosureOptions {
   // certain than the loop by this factor of variance: then the loop knows
   // better than the odometry; a loop over a well-measured chain would only
   // add its own noise to it (it stays in the graph for later runs). 0:
-  // at every accepted loop. With the absolute priors that is the default:
-  // the averaging then also brings in the floors' and edges' measurements,
-  // and the loops tie them together (docs/egomotion.md, "Absolute priors in
-  // the averaging": sharp_turns seed 4 0.385 -> 0.091 deg RMS).
-  double min_chain_to_loop_variance = 0.0;
+  // at every accepted loop, which with the absolute priors brings in the
+  // floors' and edges' measurements each time: much better on sharp_turns
+  // (seed 4 0.385 -> 0.091 deg RMS), worse on mixed_day seeds 1-3 (0.029
+  // -> 0.041) and the GoPro clip, whose tracking is better than the
+  // measurements (docs/egomotion.md, "Absolute priors in the averaging").
+  double min_chain_to_loop_variance = 1.0;
   double min_2d_sigma_deg = 0.5;
   double sigma_2d_factor = 4.0;  // Applied to the 2D estimate's own sigma [1].
   PairwiseRotationOptions pairwise;

@@ -253,16 +253,16 @@ TEST(LocalLoopCloser, ALoopOverAFastTurnCorrectsIt) {
 TEST(LocalLoopCloser, ALoopOverASlowChainLeavesIt) {
   // The same 1 deg of disagreement over a slow sweep: the odometry's chain
   // (0.005 deg a deg of turn) is better than the loop (0.4 deg), so with
-  // min_chain_to_loop_variance 1 the loop joins the graph without
-  // triggering averaging; with 0 (the default) averaging runs and keeps
-  // most of the chain.
+  // min_chain_to_loop_variance 1 (the default) the loop joins the graph
+  // without triggering averaging; with 0 averaging runs and keeps most of
+  // the chain.
   LoopClosureOptions options = LoopsOn();
-  options.min_chain_to_loop_variance = 1.0;
   const ChainResult result = RunChain(options, {0, 5, 10, 5, 0}, {0, 5.25, 10.5, 5.75, 1.0});
   EXPECT_GT(result.stats.loops, 0);
   EXPECT_EQ(result.stats.averagings, 0);
   EXPECT_NEAR(YawErrorDeg(result.corrected.back(), 0.0), 1.0, 1e-9);
-  const ChainResult averaged = RunChain(LoopsOn(), {0, 5, 10, 5, 0}, {0, 5.25, 10.5, 5.75, 1.0});
+  options.min_chain_to_loop_variance = 0.0;
+  const ChainResult averaged = RunChain(options, {0, 5, 10, 5, 0}, {0, 5.25, 10.5, 5.75, 1.0});
   EXPECT_GT(averaged.stats.averagings, 0);
   const double averaged_deg = YawErrorDeg(averaged.corrected.back(), 0.0);
   EXPECT_LT(averaged_deg, 1.0 - 1e-3);
