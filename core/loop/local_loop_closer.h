@@ -45,8 +45,8 @@ struct LoopClosureOptions {
   // Manhattan frame. Measured on sharp_turns seeds 2, 3, 5 and mixed_day
   // seed 4 (docs/egomotion.md, "Absolute priors in the averaging"): floors
   // are noisy (about 1 deg) and their errors repeat from keyframe to
-  // keyframe, so 3 deg; edges at 0.3 deg (at 0.5 rotation errors 10-30%
-  // higher, at 1 deg 40-80%).
+  // keyframe, so 3 deg; edges at 0.3 deg (with floors at 2-3 deg, edges at
+  // 0.5 deg left 9-15% more rotation error, at 1 deg 33-66% more).
   double floor_prior_sigma_deg = 3.0;
   double edges_prior_sigma_deg = 0.3;
   // Depth-free 2D rotations (EstimatePairwiseRotation) for loops that the
@@ -101,8 +101,8 @@ struct LoopClosureOptions {
   // add its own noise to it (it stays in the graph for later runs). 0:
   // at every accepted loop, which with the absolute priors brings in the
   // floors' and edges' measurements each time: much better on sharp_turns
-  // (seed 4 0.385 -> 0.091 deg RMS), worse on mixed_day seeds 1-3 (0.029
-  // -> 0.041) and the GoPro clip, whose tracking is better than the
+  // (seed 4 0.385 -> 0.091 deg RMS), worse on mixed_day seeds 2-3 (0.029
+  // -> 0.042, 0.041) and the GoPro clip, whose tracking is better than the
   // measurements (docs/egomotion.md, "Absolute priors in the averaging").
   double min_chain_to_loop_variance = 1.0;
   double min_2d_sigma_deg = 0.5;
@@ -154,8 +154,8 @@ class LocalLoopCloser {
   // undo the absolute correction with the loop (on sharp_turns seed 5 it
   // kept 2.5 deg of error that the floor had halved). So with
   // `absolute_priors` the references' measurements enter the averaging
-  // (`references`, AddAbsoluteReference), and without, such loops are not used while
-  // `keep_absolute_corrections` is on.
+  // (`references`, AddAbsoluteReference), and without, such loops are not
+  // used while `keep_absolute_corrections` is on.
   struct Measurement {
     SO3d to_from_from;
     double sigma_deg = 0.0;
