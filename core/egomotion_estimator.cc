@@ -24,6 +24,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The loop closer's groups of absolute references, each with a bias of its
+// own in the averaging (LocalLoopCloser::AbsoluteReference::group).
+constexpr int kFloorReferences = 0;
+constexpr int kEdgeReferences = 1;
+
 double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -1022,8 +1027,8 @@ class EgomotionEstimator::Impl {
         ++summary_.manhattan_updates;
       }
       if (const std::optional<SO3d>& measured = manhattan_.last_measured()) {
-        references->push_back(
-            {*measured, Eigen::Matrix3d::Identity(), options_.loop.edges_prior_sigma_deg});
+        references->push_back({*measured, Eigen::Matrix3d::Identity(),
+                               options_.loop.edges_prior_sigma_deg, kEdgeReferences});
       }
     }
     summary_.time_s["manhattan"] += SecondsSince(start);
@@ -1070,7 +1075,7 @@ class EgomotionEstimator::Impl {
         loop_closer_.AddAbsoluteReference(active_.keyframe->id,
                                           {*turn * world_from_keyframe.rotation(),
                                            Eigen::Matrix3d::Identity() - down * down.transpose(),
-                                           options_.loop.floor_prior_sigma_deg});
+                                           options_.loop.floor_prior_sigma_deg, kFloorReferences});
       }
     }
     double factor = 1.0;

@@ -40,7 +40,7 @@ bool LoopClosureOptions::Check(std::string* why) const {
       !(fast_turn_deg_per_s > 0.0) || !(min_2d_sigma_deg > 0.0) || !(direct_loop_sigma_deg > 0.0) ||
       !(direct_loop_sigma_per_deg >= 0.0) || !(max_loop_sigmas > 0.0) ||
       !(min_chain_to_loop_variance >= 0.0) || !(floor_prior_sigma_deg > 0.0) ||
-      !(edges_prior_sigma_deg > 0.0)) {
+      !(edges_prior_sigma_deg > 0.0) || !(prior_offset_sigma_deg > 0.0)) {
     *why =
         "loop closure: disagreement, loop, prior and 2D sigmas must be positive, odometry "
         "sigmas and the variance ratio >= 0";
@@ -272,15 +272,18 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::Average(int loops) {
   }
   std::vector<RotationPrior> priors;
   if (options_.absolute_priors) {
-    for (size_t k = 1; k < nodes_.size(); ++k) {  // The gauge's would do nothing.
+    // The gauge's priors inform only their offsets.
+    for (size_t k = options_.prior_offsets ? 0 : 1; k < nodes_.size(); ++k) {
       for (const AbsoluteReference& reference : nodes_[k].absolute) {
         priors.push_back({static_cast<int>(k), reference.world_from_keyframe.inverse(),
-                          reference.axes, InverseVariance(reference.sigma_deg)});
+                          reference.axes, InverseVariance(reference.sigma_deg),
+                          options_.prior_offsets ? reference.group : -1});
       }
     }
   }
   RotationAveragingOptions averaging = options_.averaging;
   averaging.gauge = 0;
+  averaging.prior_offset_weight = InverseVariance(options_.prior_offset_sigma_deg);
   const StatusOr<RotationAveragingResult> result =
       AverageRotations(edges, priors, initial, averaging);
   if (!result.ok()) {

@@ -49,6 +49,15 @@ struct LoopClosureOptions {
   // 0.5 deg left 9-15% more rotation error, at 1 deg 33-66% more).
   double floor_prior_sigma_deg = 3.0;
   double edges_prior_sigma_deg = 0.3;
+  // The references of one kind share an unknown bias over a window (the
+  // averaging estimates it, RotationPrior::offset), so what they all agree
+  // on moves the keyframes only as far as this sigma of the bias lets it
+  // [deg]; how they differ along the window moves them fully. (On
+  // sharp_turns seed 1 the edges of a whole window read 0.66 deg off a
+  // tracking that was right; without the offset the averaging bent the
+  // chain by 0.6 deg at the weakest edge, a fast turn, to meet them.)
+  bool prior_offsets = true;
+  double prior_offset_sigma_deg = 0.5;
   // Depth-free 2D rotations (EstimatePairwiseRotation) for loops that the
   // engine's measurement does not give, and between consecutive keyframes.
   // Off by default: on our benchmarks they are 10-30 times noisier than the
@@ -96,15 +105,15 @@ struct LoopClosureOptions {
   // (a wrong convergence of the loop's tracking).
   double max_loop_sigmas = 3.0;
   // Rotation averaging runs when a loop is accepted whose chain is less
-  // certain than the loop by this factor of variance: then the loop knows
-  // better than the odometry; a loop over a well-measured chain would only
-  // add its own noise to it (it stays in the graph for later runs). 0:
-  // at every accepted loop, which with the absolute priors brings in the
-  // floors' and edges' measurements each time: much better on sharp_turns
-  // (seed 4 0.385 -> 0.091 deg RMS), worse on mixed_day seeds 2-3 (0.029
-  // -> 0.042, 0.041) and the GoPro clip, whose tracking is better than the
-  // measurements (docs/egomotion.md, "Absolute priors in the averaging").
-  double min_chain_to_loop_variance = 1.0;
+  // certain than the loop by this factor of variance (1: the loop knows
+  // better than the odometry). 0: at every accepted loop, which brings in
+  // the floors' and edges' measurements each time. With the priors' shared
+  // offsets (prior_offsets) 0 is the better choice: it corrects sharp_turns
+  // seeds 1 and 4 and mixed_day seed 5, which 1 left alone; without the
+  // offsets it was worse on mixed_day seeds 2-3, whose tracking is better
+  // than the measurements (docs/egomotion.md, "Absolute priors in the
+  // averaging").
+  double min_chain_to_loop_variance = 0.0;
   double min_2d_sigma_deg = 0.5;
   double sigma_2d_factor = 4.0;  // Applied to the 2D estimate's own sigma [1].
   PairwiseRotationOptions pairwise;
@@ -163,10 +172,13 @@ class LocalLoopCloser {
   // An absolute reference's measurement of a keyframe's world rotation, on
   // the world axes it fixes (a symmetric projection: across gravity for a
   // floor, all three for a Manhattan frame), with its sigma [deg].
+  // References of one `group` (the floor's, the edges') share an unknown
+  // bias in the averaging when prior_offsets is on; -1: none.
   struct AbsoluteReference {
     SO3d world_from_keyframe;
     Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
     double sigma_deg = 1.0;
+    int group = -1;
   };
   using LoopMeasurer = std::function<std::optional<Measurement>(int old_id)>;
   std::optional<Correction> AddKeyframe(int id, double timestamp_s, const cv::Mat& image,

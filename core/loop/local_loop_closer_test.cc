@@ -189,7 +189,10 @@ TEST(LocalLoopCloser, KeyframesLeaveTheWindow) {
 // Keyframes half a second apart, all with the same image (so only the view
 // angle picks loop candidates), whose odometry turns by `odometry_yaw_deg`
 // while the truth turns by `truth_yaw_deg`; loops are measured exactly with
-// the engine's sigma. Returns the final (corrected) rotations.
+// the engine's sigma. Returns the final (corrected) rotations. Absolute
+// references measure the rotation as given (a correction's result), or with
+// `references_measure_truth` the truth turned by the reference's own
+// world_from_keyframe (its bias).
 struct ChainResult {
   std::vector<SO3d> corrected;
   LoopClosureStats stats;
@@ -197,7 +200,8 @@ struct ChainResult {
 ChainResult RunChain(
     const LoopClosureOptions& options, const std::vector<double>& truth_yaw_deg,
     const std::vector<double>& odometry_yaw_deg,
-    const std::vector<std::vector<LocalLoopCloser::AbsoluteReference>>& absolute = {}) {
+    const std::vector<std::vector<LocalLoopCloser::AbsoluteReference>>& absolute = {},
+    bool references_measure_truth = false) {
   const cv::Mat image = View(Panorama(), SO3d());
   const IntensityHistogram histogram = ComputeHistogram(image);
   LocalLoopCloser closer(options, TestCamera());
@@ -212,11 +216,11 @@ ChainResult RunChain(
       return std::optional<LocalLoopCloser::Measurement>(
           {Yaw(truth_yaw_deg[k]).inverse() * Yaw(truth_yaw_deg[static_cast<size_t>(old_id)]), 0.4});
     };
-    // The references measure the rotation as given (the correction's result).
     std::vector<LocalLoopCloser::AbsoluteReference> references =
         k < absolute.size() ? absolute[k] : std::vector<LocalLoopCloser::AbsoluteReference>{};
     for (LocalLoopCloser::AbsoluteReference& reference : references) {
-      reference.world_from_keyframe = input;
+      reference.world_from_keyframe =
+          references_measure_truth ? reference.world_from_keyframe * Yaw(truth_yaw_deg[k]) : input;
     }
     const std::optional<LocalLoopCloser::Correction> correction = closer.AddKeyframe(
         static_cast<int>(k), 0.5 * static_cast<double>(k), image, histogram, input,
@@ -253,10 +257,11 @@ TEST(LocalLoopCloser, ALoopOverAFastTurnCorrectsIt) {
 TEST(LocalLoopCloser, ALoopOverASlowChainLeavesIt) {
   // The same 1 deg of disagreement over a slow sweep: the odometry's chain
   // (0.005 deg a deg of turn) is better than the loop (0.4 deg), so with
-  // min_chain_to_loop_variance 1 (the default) the loop joins the graph
-  // without triggering averaging; with 0 averaging runs and keeps most of
-  // the chain.
+  // min_chain_to_loop_variance 1 the loop joins the graph without
+  // triggering averaging; with 0 (the default) averaging runs and keeps
+  // most of the chain.
   LoopClosureOptions options = LoopsOn();
+  options.min_chain_to_loop_variance = 1.0;
   const ChainResult result = RunChain(options, {0, 5, 10, 5, 0}, {0, 5.25, 10.5, 5.75, 1.0});
   EXPECT_GT(result.stats.loops, 0);
   EXPECT_EQ(result.stats.averagings, 0);
@@ -329,6 +334,27 @@ TEST(LocalLoopCloser, AbsolutePriorsHoldTheirAxesAndLetLoopsCorrectTheRest) {
   const double held_deg = YawErrorDeg(edges.corrected[3], 0.0);
   EXPECT_GT(held_deg, 3.0 * free_deg + 0.05) << "free " << free_deg;
   EXPECT_LT(held_deg, 0.5);
+}
+
+TEST(LocalLoopCloser, ABiasAllEdgeReferencesShareMovesNoKeyframe) {
+  // The glance with a Manhattan frame on every keyframe that reads the truth
+  // 0.6 deg off in yaw. With the references' shared offset the loops and
+  // the references' differences correct the glance, and the bias stays out;
+  // without it the averaging bends the weak fast edges to meet the bias.
+  std::vector<std::vector<LocalLoopCloser::AbsoluteReference>> biased(kGlanceTruth.size());
+  for (auto& references : biased) {
+    references.push_back({Yaw(0.6), Eigen::Matrix3d::Identity(), 0.3, /*group=*/1});
+  }
+  const LoopClosureOptions options = LoopsOn();
+  ASSERT_TRUE(options.prior_offsets);
+  const ChainResult shared = RunChain(options, kGlanceTruth, kGlanceOdometry, biased, true);
+  EXPECT_GT(shared.stats.averagings, 0);
+  EXPECT_LT(YawErrorDeg(shared.corrected.back(), 0.0), 0.15);
+  EXPECT_LT(YawErrorDeg(shared.corrected[1], 0.0), 0.05);
+  LoopClosureOptions no_offsets = options;
+  no_offsets.prior_offsets = false;
+  const ChainResult bent = RunChain(no_offsets, kGlanceTruth, kGlanceOdometry, biased, true);
+  EXPECT_GT(YawErrorDeg(bent.corrected.back(), 0.0), 0.3);
 }
 
 }  // namespace

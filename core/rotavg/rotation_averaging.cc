@@ -139,29 +139,44 @@ class LaplacianSolver {
 // right-hand side, M = P Jl^-1(b_p). (For P = I this is x_i = b_p, as for
 // an edge: Jl(b) b = b. With a projection the Jacobian matters: without it
 // the iteration stops short of the cost's minimum.)
+//
+// A prior with an offset O (b_p = Log(R_i^-1 R_prior O^-1), O updated to
+// Exp(d) O) has r_p = P (b_p - Jl^-1(b_p) x_i - Jr^-1(b_p) d) to first
+// order, Jr^-1(b) = Jl^-1(-b): N = P Jr^-1(b_p) couples camera i and the
+// offset (M^T N), the offset's block gets N^T N and N^T P b_p, and its own
+// prior w_o |Log(O) + d|^2 adds w_o I and -w_o Log(O).
 class BlockSolver {
  public:
   BlockSolver(const std::vector<RelativeRotation>& edges, const std::vector<RotationPrior>& priors,
-              int num_cameras, int gauge)
-      : edges_(edges), priors_(priors), num_cameras_(num_cameras), gauge_(gauge) {
+              int num_cameras, int num_offsets, int gauge, double offset_weight)
+      : edges_(edges),
+        priors_(priors),
+        num_cameras_(num_cameras),
+        num_offsets_(num_offsets),
+        gauge_(gauge),
+        offset_weight_(offset_weight) {
     index_.assign(num_cameras, -1);
     int next = 0;
     for (int c = 0; c < num_cameras; ++c) {
       if (c != gauge) index_[c] = next++;
     }
-    size_ = 3 * (num_cameras - 1);
+    size_ = 3 * (num_cameras - 1 + num_offsets);
     jacobians_.assign(priors.size(), Eigen::Matrix3d::Identity());
+    offset_jacobians_.assign(priors.size(), Eigen::Matrix3d::Identity());
     Fill(std::vector<double>(edges.size(), 0.0), std::vector<double>(priors.size(), 0.0));
     ldlt_.analyzePattern(matrix_);
   }
 
-  // As LaplacianSolver::Solve, with `prior_errors` b_p and `prior_weights`.
+  // As LaplacianSolver::Solve, with `prior_errors` b_p and `prior_weights`;
+  // `offsets` Log(O) of each offset, and their steps in *offset_steps.
   bool Solve(const std::vector<double>& weights, const std::vector<Eigen::Vector3d>& errors,
              const std::vector<double>& prior_weights,
              const std::vector<Eigen::Vector3d>& prior_errors,
-             std::vector<Eigen::Vector3d>* steps) {
+             const std::vector<Eigen::Vector3d>& offsets, std::vector<Eigen::Vector3d>* steps,
+             std::vector<Eigen::Vector3d>* offset_steps) {
     for (size_t p = 0; p < priors_.size(); ++p) {
       jacobians_[p] = priors_[p].axes * SO3d::LeftJacobianInverse(prior_errors[p]);
+      offset_jacobians_[p] = priors_[p].axes * SO3d::LeftJacobianInverse(-prior_errors[p]);
     }
     Fill(weights, prior_weights);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(size_);
@@ -172,11 +187,17 @@ class BlockSolver {
       if (b >= 0) rhs.segment<3>(3 * b) += weights[e] * errors[e];
     }
     for (size_t p = 0; p < priors_.size(); ++p) {
+      const Eigen::Vector3d projected = priors_[p].axes * prior_errors[p];
       const int a = index_[priors_[p].camera];
-      if (a >= 0) {
-        rhs.segment<3>(3 * a) +=
-            prior_weights[p] * (jacobians_[p].transpose() * (priors_[p].axes * prior_errors[p]));
+      if (a >= 0)
+        rhs.segment<3>(3 * a) += prior_weights[p] * (jacobians_[p].transpose() * projected);
+      if (priors_[p].offset >= 0) {
+        rhs.segment<3>(OffsetRow(priors_[p].offset)) +=
+            prior_weights[p] * (offset_jacobians_[p].transpose() * projected);
       }
+    }
+    for (int g = 0; g < num_offsets_; ++g) {
+      rhs.segment<3>(OffsetRow(g)) -= offset_weight_ * offsets[static_cast<size_t>(g)];
     }
     ldlt_.factorize(matrix_);
     if (ldlt_.info() != Eigen::Success) return false;
@@ -186,16 +207,37 @@ class BlockSolver {
     for (int c = 0; c < num_cameras_; ++c) {
       if (c != gauge_) (*steps)[c] = solution.segment<3>(3 * index_[c]);
     }
+    offset_steps->resize(static_cast<size_t>(num_offsets_));
+    for (int g = 0; g < num_offsets_; ++g) {
+      (*offset_steps)[static_cast<size_t>(g)] = solution.segment<3>(OffsetRow(g));
+    }
     return true;
   }
 
  private:
-  // The matrix from its triplets; every full 3 x 3 diagonal block is
-  // listed, zeros included, so the pattern never changes.
+  // First row of offset g's block.
+  int OffsetRow(int g) const { return 3 * (num_cameras_ - 1 + g); }
+
+  // Adds a full 3 x 3 block at block rows (a, b), a != b, and its transpose.
+  void AddOffDiagonal(int row, int col, const Eigen::Matrix3d& block) {
+    for (int r = 0; r < 3; ++r) {
+      for (int k = 0; k < 3; ++k) {
+        triplets_.emplace_back(row + r, col + k, block(r, k));
+        triplets_.emplace_back(col + k, row + r, block(r, k));
+      }
+    }
+  }
+
+  // The matrix from its triplets; every full 3 x 3 diagonal block and every
+  // camera-offset block is listed, zeros included, so the pattern never
+  // changes.
   void Fill(const std::vector<double>& weights, const std::vector<double>& prior_weights) {
     triplets_.clear();
-    std::vector<Eigen::Matrix3d> diagonal(static_cast<size_t>(num_cameras_),
+    std::vector<Eigen::Matrix3d> diagonal(static_cast<size_t>(num_cameras_ + num_offsets_),
                                           Eigen::Matrix3d::Zero());
+    for (int g = 0; g < num_offsets_; ++g) {
+      diagonal[static_cast<size_t>(num_cameras_ + g)].diagonal().array() += offset_weight_;
+    }
     for (size_t e = 0; e < edges_.size(); ++e) {
       const double w = weights[e];
       const int a = index_[edges_[e].i];
@@ -210,13 +252,23 @@ class BlockSolver {
       }
     }
     for (size_t p = 0; p < priors_.size(); ++p) {
-      diagonal[priors_[p].camera] += prior_weights[p] * jacobians_[p].transpose() * jacobians_[p];
+      const double w = prior_weights[p];
+      diagonal[priors_[p].camera] += w * jacobians_[p].transpose() * jacobians_[p];
+      const int g = priors_[p].offset;
+      if (g < 0) continue;
+      diagonal[static_cast<size_t>(num_cameras_ + g)] +=
+          w * offset_jacobians_[p].transpose() * offset_jacobians_[p];
+      const int a = index_[priors_[p].camera];
+      if (a >= 0) {
+        AddOffDiagonal(3 * a, OffsetRow(g), w * jacobians_[p].transpose() * offset_jacobians_[p]);
+      }
     }
-    for (int c = 0; c < num_cameras_; ++c) {
-      const int a = index_[c];
-      if (a < 0) continue;
+    for (int c = 0; c < num_cameras_ + num_offsets_; ++c) {
+      const int row =
+          c < num_cameras_ ? (index_[c] < 0 ? -1 : 3 * index_[c]) : OffsetRow(c - num_cameras_);
+      if (row < 0) continue;
       for (int r = 0; r < 3; ++r) {
-        for (int k = 0; k < 3; ++k) triplets_.emplace_back(3 * a + r, 3 * a + k, diagonal[c](r, k));
+        for (int k = 0; k < 3; ++k) triplets_.emplace_back(row + r, row + k, diagonal[c](r, k));
       }
     }
     matrix_.resize(size_, size_);
@@ -226,10 +278,13 @@ class BlockSolver {
   const std::vector<RelativeRotation>& edges_;
   const std::vector<RotationPrior>& priors_;
   int num_cameras_;
+  int num_offsets_;
   int gauge_;
+  double offset_weight_;
   int size_ = 0;
-  std::vector<int> index_;                  // Camera -> block row (-1 for the gauge).
-  std::vector<Eigen::Matrix3d> jacobians_;  // M of each prior, at the current estimate.
+  std::vector<int> index_;                         // Camera -> block row (-1 for the gauge).
+  std::vector<Eigen::Matrix3d> jacobians_;         // M of each prior, at the current estimate.
+  std::vector<Eigen::Matrix3d> offset_jacobians_;  // N of each prior.
   std::vector<Eigen::Triplet<double>> triplets_;
   Eigen::SparseMatrix<double> matrix_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
@@ -302,6 +357,9 @@ bool RotationAveragingOptions::Check(std::string* why) const {
   }
   if (gauge < 0) return fail("gauge must be a camera index (>= 0)");
   if (max_reseat_rounds < 0) return fail("max_reseat_rounds must be >= 0");
+  if (!(prior_offset_weight > 0.0) || !std::isfinite(prior_offset_weight)) {
+    return fail("prior_offset_weight must be positive");
+  }
   return true;
 }
 
@@ -493,7 +551,12 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
     if (!prior.cam_from_world.quaternion().coeffs().allFinite() || !prior.axes.allFinite()) {
       return InvalidArgumentError(name + ": rotation or axes not finite");
     }
+    if (prior.offset < -1) return InvalidArgumentError(name + ": offset must be >= -1");
   }
+  int num_offsets = 0;
+  for (const RotationPrior& prior : priors) num_offsets = std::max(num_offsets, prior.offset + 1);
+  std::vector<SO3d>& offsets = result.prior_offsets;
+  offsets.assign(static_cast<size_t>(num_offsets), SO3d());
   RotationAveragingSummary& summary = result.summary;
   summary.num_cameras = num_cameras;
   summary.num_edges = static_cast<int>(edges.size());
@@ -513,8 +576,11 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
   auto relinearise_all = [&]() {
     relinearise();
     for (size_t p = 0; p < num_priors; ++p) {
-      prior_errors[p] =
-          (cam_from_world[priors[p].camera].inverse() * priors[p].cam_from_world).Log();
+      const SO3d measured =
+          priors[p].offset < 0
+              ? priors[p].cam_from_world
+              : priors[p].cam_from_world * offsets[static_cast<size_t>(priors[p].offset)].inverse();
+      prior_errors[p] = (cam_from_world[priors[p].camera].inverse() * measured).Log();
       prior_residuals[p] = (priors[p].axes * prior_errors[p]).norm();
     }
   };
@@ -533,10 +599,15 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
   if (num_cameras > 1) {
     LaplacianSolver solver(edges, num_cameras, options.gauge);
     std::optional<BlockSolver> block_solver;
-    if (num_priors > 0) block_solver.emplace(edges, priors, num_cameras, options.gauge);
+    if (num_priors > 0) {
+      block_solver.emplace(edges, priors, num_cameras, num_offsets, options.gauge,
+                           options.prior_offset_weight);
+    }
     std::vector<double> weights(num_edges);
     std::vector<double> prior_weights(num_priors);
     std::vector<Eigen::Vector3d> steps;
+    std::vector<Eigen::Vector3d> offset_logs(static_cast<size_t>(num_offsets));
+    std::vector<Eigen::Vector3d> offset_steps;
     // Reweighted steps until one moves no camera by more than `stop` or the
     // iterations run out; counts them in *iterations.
     auto run_phase = [&](int max_iterations, const std::function<double(double)>& weight_of,
@@ -550,9 +621,11 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
         for (size_t p = 0; p < num_priors; ++p) {
           prior_weights[p] = priors[p].weight * weight_of(prior_residuals[p]);
         }
-        const bool solved =
-            block_solver ? block_solver->Solve(weights, errors, prior_weights, prior_errors, &steps)
-                         : solver.Solve(weights, errors, &steps);
+        for (size_t g = 0; g < offsets.size(); ++g) offset_logs[g] = offsets[g].Log();
+        const bool solved = block_solver
+                                ? block_solver->Solve(weights, errors, prior_weights, prior_errors,
+                                                      offset_logs, &steps, &offset_steps)
+                                : solver.Solve(weights, errors, &steps);
         if (!solved) {
           return InternalError("rotation averaging: the reweighted system is singular");
         }
@@ -560,6 +633,10 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
         for (int c = 0; c < num_cameras; ++c) {
           cam_from_world[c] = cam_from_world[c] * SO3d::Exp(steps[c]);
           largest = std::max(largest, steps[c].norm());
+        }
+        for (size_t g = 0; g < offsets.size(); ++g) {
+          offsets[g] = SO3d::Exp(offset_steps[g]) * offsets[g];
+          largest = std::max(largest, offset_steps[g].norm());
         }
         relinearise_all();
         ++*iterations;

@@ -72,11 +72,20 @@ struct RelativeRotation {
 // perturbation x_i of the header, as if it were an edge from a fixed world
 // camera. A floor fixes the two axes across gravity (axes = I - g g^T), a
 // Manhattan frame all three (axes = I).
+//
+// Priors with the same `offset` (0, 1, ...) share an unknown world rotation
+// O of their measurements, a common bias estimated with the cameras: their
+// error becomes axes Log(R_i^-1 R_prior O^-1), and O is held near the
+// identity by a prior of weight `prior_offset_weight` (options). Then a bias
+// that all of them share moves no camera; only their differences along the
+// cameras do (a floor measured 0.6 deg off in every keyframe of a window
+// says nothing about drift within it). -1: no offset.
 struct RotationPrior {
   int camera = 0;
   SO3d cam_from_world;                                 // The measured rotation.
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // Symmetric projection (world frame).
   double weight = 1.0;                                 // As RelativeRotation::weight.
+  int offset = -1;
 };
 
 enum class RotationLoss {
@@ -105,6 +114,9 @@ struct RotationAveragingOptions {
   int max_reseat_rounds = 2;
   // The camera held fixed (the oldest of a window).
   int gauge = 0;
+  // Of the prior holding each prior offset near the identity, in the units
+  // of RotationPrior::weight (> 0).
+  double prior_offset_weight = 1.0;
 
   bool Check(std::string* why) const;
 };
@@ -133,7 +145,8 @@ struct RotationAveragingResult {
   std::vector<SO3d> cam_from_world;  // One per camera; cam_from_world[gauge] is the initial one.
   std::vector<double> edge_weights;  // The final robust weight of each edge in (0, 1] (no w_e).
   std::vector<double> edge_residuals_deg;   // The final d(R_j R_i^-1, R_ij) of each edge [deg].
-  std::vector<double> prior_residuals_deg;  // The final |axes Log(R_i^-1 R_prior)| [deg].
+  std::vector<double> prior_residuals_deg;  // The final |axes Log(R_i^-1 R_prior O^-1)| [deg].
+  std::vector<SO3d> prior_offsets;          // O of each offset index (RotationPrior).
   RotationAveragingSummary summary;
 };
 
@@ -150,10 +163,11 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
 
 // The same with absolute priors on some cameras, weighted and robustified
 // like the edges in every phase (the re-seating looks at edges only). The
-// gauge camera stays fixed, so its priors do nothing. Each step then solves
-// a 3n x 3n system: a prior couples the three axes of its camera. Errors as
-// above, and kInvalidArgument for a prior on no camera, with a
-// non-positive weight or a non-finite rotation or axes.
+// gauge camera stays fixed, so its priors only inform their offset. Each
+// step then solves a 3(n + k) system (k offsets): a prior couples the three
+// axes of its camera and of its offset. Errors as above, and
+// kInvalidArgument for a prior on no camera, with a non-positive weight, a
+// non-finite rotation or axes, or an offset below -1.
 StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRotation>& edges,
                                                    const std::vector<RotationPrior>& priors,
                                                    const std::vector<SO3d>& initial_cam_from_world,

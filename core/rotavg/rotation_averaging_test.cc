@@ -267,6 +267,32 @@ double L2Cost(const std::vector<RelativeRotation>& edges, const std::vector<Rota
   return cost;
 }
 
+// The same with prior offsets O (RotationPrior::offset) and their prior of
+// weight `offset_weight`.
+double L2CostWithOffsets(const std::vector<RelativeRotation>& edges,
+                         const std::vector<RotationPrior>& priors,
+                         const std::vector<SO3d>& cam_from_world, const std::vector<SO3d>& offsets,
+                         double offset_weight) {
+  std::vector<RotationPrior> corrected = priors;
+  for (RotationPrior& p : corrected) {
+    if (p.offset >= 0) p.cam_from_world = p.cam_from_world * offsets[p.offset].inverse();
+  }
+  double cost = L2Cost(edges, corrected, cam_from_world);
+  for (const SO3d& offset : offsets) cost += offset_weight * offset.Log().squaredNorm();
+  return cost;
+}
+
+// Priors on every camera of `chain`, all off the truth by the same world
+// rotation `bias`, sharing offset 0.
+std::vector<RotationPrior> BiasedPriors(const PriorChain& chain, const Eigen::Vector3d& bias) {
+  std::vector<RotationPrior> priors;
+  for (int c = 0; c < 3; ++c) {
+    priors.push_back({c, chain.truth[static_cast<size_t>(c)] * SO3d::Exp(bias),
+                      Eigen::Matrix3d::Identity(), 1.0, 0});
+  }
+  return priors;
+}
+
 TEST(AverageRotations, PriorPullsOnlyAlongItsAxes) {
   const PriorChain chain = MakePriorChain(1e6);
   RotationAveragingOptions options;
@@ -326,6 +352,103 @@ TEST(AverageRotations, PriorSolutionIsAStationaryPointOfTheCost) {
   }
 }
 
+TEST(AverageRotations, PriorOffsetAbsorbsABiasThePriorsShare) {
+  // Exact edges and three priors 1.5 deg off in the same way: with a shared
+  // offset nothing moves and the offset is the bias; without, the chain
+  // bends towards them (the gauge cannot move).
+  const PriorChain chain = MakePriorChain(1.0);
+  const Eigen::Vector3d bias = Eigen::Vector3d(0.5, -1.0, 1.0) * kDeg;
+  std::vector<RotationPrior> priors = BiasedPriors(chain, bias);
+  RotationAveragingOptions options;
+  options.loss = RotationLoss::kL2;
+  options.tolerance_deg = 1e-7;
+  options.prior_offset_weight = 1e-6;
+  StatusOr<RotationAveragingResult> result =
+      AverageRotations(chain.edges, priors, chain.truth, options);
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_LT(AngularDistance(result->cam_from_world[c], chain.truth[c]) / kDeg, 1e-3) << c;
+  }
+  ASSERT_EQ(result->prior_offsets.size(), 1u);
+  EXPECT_LT(AngularDistance(result->prior_offsets[0], SO3d::Exp(bias)) / kDeg, 1e-3);
+  for (double r : result->prior_residuals_deg) EXPECT_LT(r, 1e-3);
+
+  for (RotationPrior& p : priors) p.offset = -1;
+  result = AverageRotations(chain.edges, priors, chain.truth, options);
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_GT(AngularDistance(result->cam_from_world[2], chain.truth[2]) / kDeg, 0.5);
+  EXPECT_TRUE(result->prior_offsets.empty());
+}
+
+TEST(AverageRotations, PriorOffsetKeepsWhatThePriorsDisagreeOn) {
+  // The edge 1 -> 2 is 2 deg off and weak (a fast turn): the biased priors
+  // still show that camera 2 is off against cameras 0 and 1, and pull it
+  // back to the truth while the offset takes their shared bias.
+  PriorChain chain = MakePriorChain(1.0);
+  chain.edges[1].j_from_i =
+      SO3d::Exp(Eigen::Vector3d(0.0, 2.0 * kDeg, 0.0)) * chain.edges[1].j_from_i;
+  chain.edges[1].weight = 1e-3;
+  const Eigen::Vector3d bias = Eigen::Vector3d(0.5, -1.0, 1.0) * kDeg;
+  RotationAveragingOptions options;
+  options.loss = RotationLoss::kL2;
+  options.tolerance_deg = 1e-7;
+  options.prior_offset_weight = 1e-6;
+  std::vector<SO3d> initial = chain.truth;
+  initial[2] = chain.edges[1].j_from_i * chain.truth[1];
+  ASSERT_GT(AngularDistance(initial[2], chain.truth[2]) / kDeg, 1.9);
+  const StatusOr<RotationAveragingResult> result =
+      AverageRotations(chain.edges, BiasedPriors(chain, bias), initial, options);
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_LT(AngularDistance(result->cam_from_world[2], chain.truth[2]) / kDeg, 0.01);
+  EXPECT_LT(AngularDistance(result->cam_from_world[1], chain.truth[1]) / kDeg, 0.01);
+  EXPECT_LT(AngularDistance(result->prior_offsets[0], SO3d::Exp(bias)) / kDeg, 0.01);
+}
+
+TEST(AverageRotations, PriorOffsetSolutionIsAStationaryPointOfTheCost) {
+  // Two projected priors with different biases, one offset held by its own
+  // prior: chain, priors and offset settle on a compromise where no small
+  // turn of a camera or of the offset lowers the cost (a numeric check of
+  // the offset's Jacobian).
+  PriorChain chain = MakePriorChain(1.0);
+  RotationPrior other = chain.prior;
+  other.camera = 1;
+  other.cam_from_world = chain.truth[1] * SO3d::Exp(Eigen::Vector3d(-1.0, 2.0, 0.5) * kDeg);
+  chain.prior.offset = 0;
+  other.offset = 0;
+  const std::vector<RotationPrior> priors = {chain.prior, other};
+  RotationAveragingOptions options;
+  options.loss = RotationLoss::kL2;
+  options.tolerance_deg = 1e-8;
+  options.prior_offset_weight = 0.5;
+  StatusOr<RotationAveragingResult> result =
+      AverageRotations(chain.edges, priors, chain.truth, options);
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  const std::vector<SO3d>& solution = result->cam_from_world;
+  const std::vector<SO3d>& offsets = result->prior_offsets;
+  ASSERT_EQ(offsets.size(), 1u);
+  EXPECT_GT(offsets[0].Log().norm() / kDeg, 0.5);  // The offset took part of the error.
+  const double cost = L2CostWithOffsets(chain.edges, priors, solution, offsets, 0.5);
+  const double h = 1e-4;
+  for (int c = 1; c < 4; ++c) {  // Cameras 1, 2, then the offset.
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double sign : {-1.0, 1.0}) {
+        std::vector<SO3d> turned = solution;
+        std::vector<SO3d> turned_offsets = offsets;
+        const SO3d turn = SO3d::Exp(sign * h * Eigen::Vector3d::Unit(axis));
+        if (c < 3) {
+          turned[c] = turned[c] * turn;
+        } else {
+          turned_offsets[0] = turn * turned_offsets[0];
+        }
+        const double change =
+            L2CostWithOffsets(chain.edges, priors, turned, turned_offsets, 0.5) - cost;
+        EXPECT_GT(change, -1e-10) << "variable " << c << " axis " << axis;
+        EXPECT_LT(change, 10.0 * h * h) << "variable " << c << " axis " << axis;
+      }
+    }
+  }
+}
+
 TEST(AverageRotations, PriorsWithTheRobustLossIgnoreAWrongPrior) {
   // A prior 40 deg off against a chain of exact edges is an outlier for
   // Geman-McClure (sigma 5 deg): the chain stays.
@@ -353,6 +476,12 @@ TEST(AverageRotations, RejectsBadPriors) {
   result = AverageRotations(chain.edges, {bad}, chain.truth, {});
   ASSERT_FALSE(result.ok());
   EXPECT_NE(result.status().message().find("weight"), std::string::npos);
+  bad = chain.prior;
+  bad.offset = -2;
+  result = AverageRotations(chain.edges, {bad}, chain.truth, {});
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(result.status().message().find("prior 0: offset must be >= -1"), std::string::npos)
+      << result.status().message();
 }
 
 TEST(AverageRotations, RejectsBadInput) {
