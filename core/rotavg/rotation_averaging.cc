@@ -189,8 +189,9 @@ class BlockSolver {
     for (size_t p = 0; p < priors_.size(); ++p) {
       const Eigen::Vector3d projected = priors_[p].axes * prior_errors[p];
       const int a = index_[priors_[p].camera];
-      if (a >= 0)
+      if (a >= 0) {
         rhs.segment<3>(3 * a) += prior_weights[p] * (jacobians_[p].transpose() * projected);
+      }
       if (priors_[p].offset >= 0) {
         rhs.segment<3>(OffsetRow(priors_[p].offset)) +=
             prior_weights[p] * (offset_jacobians_[p].transpose() * projected);
