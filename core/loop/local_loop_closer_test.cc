@@ -124,6 +124,10 @@ TEST(LocalLoopCloser, OptionsCheck) {
   options = LoopClosureOptions();
   options.max_view_angle_deg = 0.0;
   EXPECT_FALSE(options.Check(&why));
+  options = LoopClosureOptions();
+  options.prior_offset_sigma_deg = 0.0;
+  EXPECT_FALSE(options.Check(&why));
+  EXPECT_NE(why.find("prior and 2D sigmas must be positive"), std::string::npos) << why;
 }
 
 TEST(LocalLoopCloser, ASweepBackClosesLoopsAndRemovesTheDrift) {

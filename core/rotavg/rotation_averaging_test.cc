@@ -531,6 +531,10 @@ TEST(AverageRotations, RejectsBadInput) {
   options = {};
   options.max_reseat_rounds = -1;
   EXPECT_NE(ErrorOf(chain, four, options).find("max_reseat_rounds"), std::string::npos);
+  options = {};
+  options.prior_offset_weight = 0.0;
+  EXPECT_NE(ErrorOf(chain, four, options).find("prior_offset_weight must be positive"),
+            std::string::npos);
   EXPECT_NE(ErrorOf({}, {}).find("no edges"), std::string::npos);
 }
 
