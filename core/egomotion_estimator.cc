@@ -839,6 +839,9 @@ class EgomotionEstimator::Impl {
     mapper_.Propagate(*active_.keyframe, frame_from_keyframe, keyframe.get());
 
     Sim3d world_from_new = active_.world_from_keyframe * Sim3d(frame_from_keyframe.inverse());
+    children_.emplace(active_.keyframe->id,
+                      ChildKeyframe{active_.keyframe->frame_index, keyframe->id, index,
+                                    frame_from_keyframe.rotation()});
     CheckKeyframeRotation(working, keyframe->id, index, &world_from_new);
     const FloorCorrection floor = CorrectionFromFloor();
     world_from_new.set_scale(world_from_new.scale() * floor.scale);
@@ -1287,10 +1290,14 @@ class EgomotionEstimator::Impl {
   }
 
   // After loop closures: the pose of every frame of a keyframe that rotation
-  // averaging corrected from that keyframe's final pose. The frames of the
-  // other keyframes keep theirs, with the corrections spread over them (the
-  // rotation check's and the floor's, SpreadCorrection), which recomposing
-  // from the keyframe would drop.
+  // averaging corrected from that keyframe's final pose, turned by a growing
+  // part of the rotation between where the keyframe's tracking put its child
+  // and where the child is now. That rotation holds what changed the child
+  // after it was tracked (the rotation check, the floor's tilt, the edges,
+  // the averaging's share of the loop's error for that edge): applied at the
+  // child alone it would be a step in the trajectory (up to 2 deg between
+  // two frames on sharp_turns), spread it is what SpreadCorrection did
+  // before the averaging. The frames of the other keyframes keep theirs.
   void RecomposeFromKeyframes() {
     for (FrameEstimate& e : estimates_) {
       if (e.status != FrameStatus::kTracked && e.status != FrameStatus::kLost) continue;
@@ -1298,6 +1305,18 @@ class EgomotionEstimator::Impl {
       const auto found = keyframe_poses_.find(e.keyframe_id);
       if (found == keyframe_poses_.end()) continue;
       e.world_from_cam = ComposePose(found->second, e.keyframe_from_cam);
+      const auto child = children_.find(e.keyframe_id);
+      if (child == children_.end()) continue;
+      const ChildKeyframe& c = child->second;
+      if (e.index <= c.parent_frame_index || e.index >= c.frame_index) continue;
+      const auto child_pose = keyframe_poses_.find(c.id);
+      if (child_pose == keyframe_poses_.end()) continue;
+      const SO3d mismatch =
+          child_pose->second.rotation() * c.child_from_parent * found->second.rotation().inverse();
+      const double alpha = static_cast<double>(e.index - c.parent_frame_index) /
+                           static_cast<double>(c.frame_index - c.parent_frame_index);
+      e.world_from_cam = SE3d(SO3d::Exp(alpha * mismatch.Log()) * e.world_from_cam.rotation(),
+                              e.world_from_cam.translation());
     }
   }
 
@@ -1382,9 +1401,18 @@ class EgomotionEstimator::Impl {
   double reference_height_ = 0.0;
   FloorTiltTracker floor_tilt_;
   ManhattanTracker manhattan_;
-  std::set<int> corrected_keyframes_;    // By rotation averaging (ApplyCorrection).
-  int ground_off_run_ = 0;               // Floors in a row more than ground_max_log_ratio off.
-  double ground_last_off_height_ = 1.0;  // The last one's, times the factor applied then.
+  std::set<int> corrected_keyframes_;  // By rotation averaging (ApplyCorrection).
+  // The keyframe made from each keyframe's tracking (the first one, when a
+  // relocalisation revived the parent later), for RecomposeFromKeyframes.
+  struct ChildKeyframe {
+    int64_t parent_frame_index = 0;
+    int id = -1;
+    int64_t frame_index = 0;
+    SO3d child_from_parent;  // As tracked, before any correction.
+  };
+  std::map<int, ChildKeyframe> children_;  // By the parent's id.
+  int ground_off_run_ = 0;                 // Floors in a row more than ground_max_log_ratio off.
+  double ground_last_off_height_ = 1.0;    // The last one's, times the factor applied then.
   // The last rotation_check_span keyframes with their ORB features, oldest first.
   struct CheckedKeyframe {
     int id;

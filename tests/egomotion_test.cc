@@ -52,7 +52,9 @@ struct ExtraYaw {
 // over the lens). The frames are rendered into a file first, once per tree
 // with a test cache (tests/test_input.h).
 RunResult RunScenario(const std::string& name, int frames, uint64_t seed, bool blur,
-                      int blank_begin = 0, int blank_end = 0, const ExtraYaw& extra_yaw = {}) {
+                      int blank_begin = 0, int blank_end = 0, const ExtraYaw& extra_yaw = {},
+                      const EgomotionOptions& options = {},
+                      const TrajectoryEvalOptions& eval_options = {}) {
   synth::ScenarioOptions scenario_options;
   scenario_options.name = name;
   scenario_options.num_frames = frames;
@@ -96,7 +98,6 @@ RunResult RunScenario(const std::string& name, int frames, uint64_t seed, bool b
   });
   EXPECT_TRUE(input.ok()) << input.error();
 
-  EgomotionOptions options;
   StatusOr<std::unique_ptr<EgomotionEstimator>> estimator =
       EgomotionEstimator::Create(ToCameraModel(camera), options);
   EXPECT_TRUE(estimator.ok()) << estimator.status().message();
@@ -118,7 +119,7 @@ RunResult RunScenario(const std::string& name, int frames, uint64_t seed, bool b
       estimate.push_back({e.timestamp_s, e.world_from_cam});
     }
   }
-  StatusOr<TrajectoryEvalResult> eval = EvaluateTrajectory(truth, estimate, {});
+  StatusOr<TrajectoryEvalResult> eval = EvaluateTrajectory(truth, estimate, eval_options);
   EXPECT_TRUE(eval.ok()) << eval.status().message();
   return {*eval, (*estimator)->summary()};
 }
@@ -199,6 +200,31 @@ TEST(EgomotionTest, AGlanceBackUnderCoverIsRelocalised) {
   EXPECT_GE(run.eval.completeness, 0.99);
   EXPECT_LT(run.eval.ate_percent, 2.0);
   EXPECT_LT(run.eval.rotation_rmse_deg, 2.0);
+}
+
+// Rotation averaging corrects keyframes long after their frames were
+// tracked. The frames between a keyframe and the next one turn by a growing
+// part of what changed between the two, so a correction leaves no step in
+// the trajectory: frame to frame, the rotation is as accurate as without
+// loop closure (before, a step of up to 2 deg between two frames).
+TEST(EgomotionTest, LoopCorrectionsLeaveNoStepBetweenFrames) {
+  TrajectoryEvalOptions eval_options;
+  eval_options.rpe_windows_s = {1.0 / 30.0};
+  EgomotionOptions ablated;
+  ablated.loop.detect_loops = false;
+  ablated.loop.average_rotations = false;
+  const RunResult without =
+      RunScenario("sharp_turns", 360, 4, /*blur=*/false, 0, 0, {}, ablated, eval_options);
+  const RunResult with =
+      RunScenario("sharp_turns", 360, 4, /*blur=*/false, 0, 0, {}, {}, eval_options);
+  SCOPED_TRACE(with.summary.BriefReport() + "; " + with.eval.BriefReport());
+  ASSERT_GE(with.summary.rotation_corrections, 3);
+  ASSERT_EQ(with.eval.rpe.size(), 1u);
+  ASSERT_EQ(without.eval.rpe.size(), 1u);
+  // Seed 4: 0.031 deg RMS with, 0.030 without; 0.041 when the corrections
+  // were steps.
+  EXPECT_LT(with.eval.rpe[0].rotation_rmse_deg, 1.2 * without.eval.rpe[0].rotation_rmse_deg)
+      << "without loop closure: " << without.eval.rpe[0].rotation_rmse_deg << " deg";
 }
 
 }  // namespace
