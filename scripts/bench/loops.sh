@@ -8,11 +8,14 @@
 #   scripts/bench/loops.sh                       # 600 frames a video, no blur
 #   FRAMES=900 BLUR=1 SEEDS="1 2" scripts/bench/loops.sh
 #   ENGINE_FLAGS="--no-ground-tilt --no-manhattan" scripts/bench/loops.sh  # both on another base
+#   FRAMES=1800 SEEDS="1 2" RPE_WINDOWS="1 30" scripts/bench/loops.sh   # a minute; drift over 30 s
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BIN=${EGOTASK_BUILD_DIR:-build}/bin/egotask
 [ -x "$BIN" ] || { echo "loops.sh: build first (scripts/build.sh)" >&2; exit 1; }
 FRAMES=${FRAMES:-600}
+# RPE windows [s]: the table's drift columns are the first and the last.
+read -r -a RPE <<<"${RPE_WINDOWS:-1 5}"
 SEEDS=${SEEDS:-1 2 3}
 SCENARIOS=${SCENARIOS-sharp_turns mixed_day}
 SHARED=${SHARED:-../shared/data}
@@ -36,7 +39,7 @@ run_pair() {
     local out=$WORK/$slug.$variant.txt
     /usr/bin/time -f "%e" -o "$out.time" "$BIN" egomotion "$input" -o "$out" --no-progress "$@" \
       "${flags[@]}" 2>"$out.log" || { echo "egomotion failed on $input:" >&2; cat "$out.log" >&2; return 1; }
-    "$BIN" eval traj --gt "$gt" --est "$out" -o "$out.eval.json" >/dev/null
+    "$BIN" eval traj --gt "$gt" --est "$out" -o "$out.eval.json" --rpe-windows "${RPE[@]}" >/dev/null
     local e=$out.eval.json line
     line=$(grep -o '[0-9]* loops, [0-9]* rotation corrections' "$out.log" | tail -1)
     printf "| %s | %s | %s | %.3f | %s | %s | %.3f | %.3f | %.2f | %.2f | %s | %.1f |\n" "$name" \
