@@ -53,8 +53,10 @@ case "$mode" in
     # report's determinism test (--threads 1 only: nothing of ours runs
     # concurrently) and three of egomotion_test's five walks (the same
     # tracker-and-mapper interplay as the street walk kept; the glance keeps
-    # relocalisation against older keyframes).
-    export GTEST_FILTER=${GTEST_FILTER:--DeterminismTest.ReportGivesTheSameBytes:EgomotionTest.StreetWalkWithBlurIsTrackedWithoutBreaks:EgomotionTest.CorridorWalkIsTrackedWithoutBreaks:EgomotionTest.ABlankStretchIsBridgedWithoutABreak}
+    # relocalisation against older keyframes), and the loop corrections' two
+    # 360-frame runs (375 s under TSan; what they add runs after the frames,
+    # in Finish, on one thread).
+    export GTEST_FILTER=${GTEST_FILTER:--DeterminismTest.ReportGivesTheSameBytes:EgomotionTest.StreetWalkWithBlurIsTrackedWithoutBreaks:EgomotionTest.CorridorWalkIsTrackedWithoutBreaks:EgomotionTest.ABlankStretchIsBridgedWithoutABreak:EgomotionTest.LoopCorrectionsLeaveNoStepBetweenFrames}
     cd "$BUILD_DIR"
     ctest --output-on-failure -j "$JOBS" -R '^(vo/depth_mapper_test|tests/egomotion_test|tests/determinism_cli_test)$' "$@"
     ;;
