@@ -104,7 +104,6 @@ StatusOr<Scenario> BuildScenario(const ScenarioOptions& options) {
       scenario.plan = WalkAndStopPlan(&rng, seconds, 20.0, 45.0, 0.4);
     }
   } else if (name == "sharp_turns") {
-    world_options.min_route_length_m = 30.0;
     scenario.world = std::make_unique<World>(BuildRoomWorld(world_options));
     scenario.plan = WalkAndStopPlan(&rng, seconds, 6.0, 10.0, 0.3);
     motion.glance_rate_hz = 0.45;

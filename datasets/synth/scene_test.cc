@@ -1,5 +1,6 @@
 #include "datasets/synth/scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -120,6 +121,43 @@ TEST(SceneTest, PathIsContinuousWithRoundedCorners) {
   EXPECT_NEAR((path.PositionAt(path.length()) - Eigen::Vector2d(20, 8)).norm(), 0.0, 1e-9);
   EXPECT_NEAR(path.HeadingAt(path.length()), 0.0, 1e-12);
   EXPECT_NEAR(path.ArcLengthOf({5.0, 0.3}), 5.0, 1e-9);
+}
+
+TEST(SceneTest, RoomRouteGrowsToTheLengthAskedAndKeepsClearOfFurniture) {
+  // sharp_turns runs in the room: a minute of video needs about 116 m.
+  WorldOptions options;
+  options.texture_size = 64;
+  options.min_route_length_m = 30.0;
+  const World shortest = BuildRoomWorld(options);
+  EXPECT_NEAR(shortest.route.path.length(), 34.0, 0.1);  // the serpentine alone
+  for (const double length : {60.0, 120.0, 300.0}) {
+    SCOPED_TRACE(length);
+    options.min_route_length_m = length;
+    const World world = BuildRoomWorld(options);
+    const Path2d& path = world.route.path;
+    ASSERT_GE(path.length(), length);
+    EXPECT_LT(path.length(), length + 40.0);
+    // The serpentine is where every length starts.
+    for (double s = 0.0; s < 33.5; s += 0.5) {
+      EXPECT_NEAR((path.PositionAt(s) - shortest.route.path.PositionAt(s)).norm(), 0.0, 1e-9) << s;
+    }
+    // Continuous, and at knee height at least 0.5 m from a wall, a pillar,
+    // a cabinet or a table in every direction.
+    double nearest = 1e9;
+    for (double s = 0.0; s < path.length() - 0.05; s += 0.05) {
+      const Eigen::Vector2d xy = path.PositionAt(s);
+      ASSERT_NEAR((path.PositionAt(s + 0.05) - xy).norm(), 0.05, 1e-4) << s;
+      for (int k = 0; k < 24; ++k) {
+        const double a = 2.0 * M_PI * k / 24.0;
+        Hit hit;
+        ASSERT_TRUE(world.scene.Intersect(
+            {Eigen::Vector3d(xy.x(), xy.y(), 0.5), Eigen::Vector3d(std::cos(a), std::sin(a), 0.0)},
+            50.0, &hit));
+        nearest = std::min(nearest, hit.distance);
+      }
+    }
+    EXPECT_GT(nearest, 0.5);
+  }
 }
 
 TEST(SceneTest, TextureMipLevelsAverageAndWrap) {

@@ -455,8 +455,30 @@ World BuildRoomWorld(const WorldOptions& options) {
     for (const double x : {4.5, 8.0})
       scene.AddCylinder({x, y, 0}, 0.25, kHeight, concrete, concrete);
   }
-  world.route.path =
-      Path2d({{2.0, 1.8}, {12.0, 1.8}, {12.0, 4.5}, {2.0, 4.5}, {2.0, 7.2}, {12.0, 7.2}}, 0.8);
+  // The serpentine, then as long as the route is too short, a loop at its
+  // end (clear of the pillars and the tables by the short walls) onto the
+  // serpentine walked back, and so on: a walker pacing the hall. The first
+  // 33.5 m are the same for every length.
+  constexpr double kCornerRadius = 0.8;
+  const std::vector<Eigen::Vector2d> forward = {{2.0, 1.8}, {12.0, 1.8}, {12.0, 4.5},
+                                                {2.0, 4.5}, {2.0, 7.2},  {12.0, 7.2}};
+  const std::vector<Eigen::Vector2d> east_loop = {
+      {12.5, 7.2}, {12.5, 5.4}, {10.5, 5.4}, {10.5, 7.2}};
+  const std::vector<Eigen::Vector2d> backward = {{2.0, 7.2}, {2.0, 4.5}, {12.0, 4.5}, {12.0, 1.8}};
+  const std::vector<Eigen::Vector2d> west_loop = {{1.5, 1.8}, {1.5, 3.6}, {3.5, 3.6}, {3.5, 1.8}};
+  std::vector<Eigen::Vector2d> waypoints = forward;
+  world.route.path = Path2d(waypoints, kCornerRadius);
+  for (bool east = true; world.route.path.length() < options.min_route_length_m; east = !east) {
+    const auto& loop = east ? east_loop : west_loop;
+    if (east) waypoints.pop_back();  // (12, 7.2), on the way to the loop's first corner
+    waypoints.insert(waypoints.end(), loop.begin(), loop.end());
+    if (east) {
+      waypoints.insert(waypoints.end(), backward.begin(), backward.end());
+    } else {
+      waypoints.insert(waypoints.end(), forward.begin() + 1, forward.end());
+    }
+    world.route.path = Path2d(waypoints, kCornerRadius);
+  }
   scene.Build();
   return world;
 }

@@ -35,7 +35,8 @@ World BuildCorridorWorld(const WorldOptions& options);
 
 // A hall of 14 x 9 m: wooden floor, doors, posters, cabinets and tables,
 // two rows of pillars; the route is a serpentine of three lanes with U-turns
-// (min_route_length_m is ignored: about 36 m).
+// (34 m), walked back and forth with a loop at each end until it is
+// min_route_length_m long.
 World BuildRoomWorld(const WorldOptions& options);
 
 // A stairwell: 6 m of hallway, a flight of 14 steps (17 cm rise, 28 cm run)
