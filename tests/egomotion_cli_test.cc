@@ -154,6 +154,18 @@ TEST(EgomotionCliTest, RotationCheckKeepsARightTrackedRotation) {
   EXPECT_EQ(bad.exit_code, 2);  // A bad option value: a usage error.
   EXPECT_NE(bad.err.find("RPE windows must be positive"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(folder / "bad.json"));
+  // Without the slow error the drift is smaller, and still there.
+  EXPECT_EQ(result["slow_error_s"], 1.0);
+  for (const nlohmann::json& rpe : result["rpe"]) {
+    EXPECT_LT(rpe["fast_rotation_deg_per_s"].get<double>(),
+              rpe["rotation_deg_per_s"].get<double>());
+    EXPECT_GT(rpe["fast_rotation_deg_per_s"].get<double>(), 0.0);
+  }
+  const auto bad_slow = RunEgotask(eval_args + folder / "bad.json" + "' --slow-error 0");
+  EXPECT_EQ(bad_slow.exit_code, 2);
+  EXPECT_NE(bad_slow.err.find("slow error's time scale must be positive"), std::string::npos)
+      << bad_slow.err;
+  EXPECT_FALSE(std::filesystem::exists(folder / "bad.json"));
 }
 
 TEST(EgomotionCliTest, BadInputGivesOneLineAndNoOutput) {

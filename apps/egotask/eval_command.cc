@@ -41,7 +41,8 @@ nlohmann::json ToJson(const TrajectoryEvalResult& r, const std::string& gt,
                    {"translation_rmse", e.translation_rmse_m},
                    {"translation_percent", e.translation_percent},
                    {"rotation_rmse_deg", e.rotation_rmse_deg},
-                   {"rotation_deg_per_s", e.rotation_deg_per_s}});
+                   {"rotation_deg_per_s", e.rotation_deg_per_s},
+                   {"fast_rotation_deg_per_s", e.fast_rotation_deg_per_s}});
   }
   const Eigen::Quaterniond& q = r.gt_from_est.rotation().quaternion();
   const Eigen::Vector3d& t = r.gt_from_est.translation();
@@ -63,6 +64,7 @@ nlohmann::json ToJson(const TrajectoryEvalResult& r, const std::string& gt,
           {"rotation_rmse_deg", r.rotation_rmse_deg},
           {"rotation_max_deg", r.rotation_max_deg},
           {"rpe", rpe},
+          {"slow_error_s", r.slow_error_s},
           {"gaps", r.gaps},
           {"resets", r.resets},
           {"breaks", r.breaks}};
@@ -80,9 +82,9 @@ void PrintText(const TrajectoryEvalResult& r) {
   for (const RelativePoseError& e : r.rpe) {
     std::printf(
         "RPE %5.1f s         translation %.4f RMS (%.3f%%), rotation %.3f deg RMS, "
-        "%.4f deg/s (%d pairs)\n",
+        "%.4f deg/s (%d pairs); without the error slower than %g s %.4f deg/s\n",
         e.window_s, e.translation_rmse_m, e.translation_percent, e.rotation_rmse_deg,
-        e.rotation_deg_per_s, e.pairs);
+        e.rotation_deg_per_s, e.pairs, r.slow_error_s, e.fast_rotation_deg_per_s);
   }
   std::printf("breaks              %d (%d gaps, %d resets)\n", r.breaks, r.gaps, r.resets);
 }
@@ -269,6 +271,10 @@ int RunEval(int argc, char** argv) {
   traj->add_option("--rpe-windows", options.rpe_windows_s,
                    "Windows of the relative pose error, comma-separated [s]")
       ->delimiter(',')
+      ->capture_default_str();
+  traj->add_option("--slow-error", options.slow_error_s,
+                   "For the RPE's fast part: the estimate's rotation error slower than this is "
+                   "taken out (the drift an ideal loop closure would leave) [s]")
       ->capture_default_str();
   traj->add_option("--max-missing", options.max_missing_frames,
                    "Frames without an estimate that make a break when exceeded")

@@ -3,7 +3,10 @@
 # engine with --no-loop-closure --no-rotation-averaging, on the same videos in
 # one run: synthetic sharp_turns and mixed_day (three seeds) and the real
 # recordings of ../shared/data. Prints a markdown table for docs/benchmarks.md
-# ("Loop closure").
+# ("Loop closure"). Beside each drift, in brackets, its fast part: the drift
+# left with the estimate's rotation error slower than 1 s taken out
+# (`egotask eval traj`, fast_rotation_deg_per_s), which no loop closure can
+# reach.
 #
 #   scripts/bench/loops.sh                       # 600 frames a video, no blur
 #   FRAMES=900 BLUR=1 SEEDS="1 2" scripts/bench/loops.sh
@@ -42,18 +45,20 @@ run_pair() {
     "$BIN" eval traj --gt "$gt" --est "$out" -o "$out.eval.json" --rpe-windows "${RPE[@]}" >/dev/null
     local e=$out.eval.json line
     line=$(grep -o '[0-9]* loops, [0-9]* rotation corrections' "$out.log" | tail -1)
-    printf "| %s | %s | %s | %.3f | %s | %s | %.3f | %.3f | %.2f | %.2f | %s | %.1f |\n" "$name" \
+    printf "| %s | %s | %s | %.3f | %s | %s | %.3f | %.3f (%.2f) | %.2f (%.2f) | %.2f | %s | %.1f |\n" "$name" \
       "$variant" "$(field "$e" "d['ground_truth_frames']")" "$(field "$e" "d['completeness']")" \
       "$(field "${out%.txt}.summary.json" "d['breaks']")" "$(field "$e" "'%.3f' % d['ate_percent'] if d.get('ate_percent') is not None else 'n/a'")" \
       "$(field "$e" "d['rotation_rmse_deg']")" \
       "$(field "$e" "d['rpe'][0]['rotation_deg_per_s'] * 60")" \
+      "$(field "$e" "d['rpe'][0]['fast_rotation_deg_per_s'] * 60")" \
       "$(field "$e" "d['rpe'][-1]['rotation_deg_per_s'] * 60")" \
+      "$(field "$e" "d['rpe'][-1]['fast_rotation_deg_per_s'] * 60")" \
       "$(field "$e" "d['rpe'][-1]['window_s']")" "${line:-?}" \
       "$(python3 -c "print($frames / $(cat "$out.time"))")"
   done
 }
 
-echo "| input | engine | frames | completeness | breaks | ATE % of path | rotation RMS deg | drift 1 s deg/min | drift long deg/min | long window s | loops, corrections | fps |"
+echo "| input | engine | frames | completeness | breaks | ATE % of path | rotation RMS deg | drift 1 s deg/min (fast part) | drift long deg/min (fast part) | long window s | loops, corrections | fps |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 for scenario in $SCENARIOS; do
   for seed in $SEEDS; do

@@ -75,6 +75,41 @@ Sim3d AlignByRotation(const std::vector<SE3d>& gt, const std::vector<SE3d>& est)
   return Sim3d(1.0, rotation, gt_centroid - (rotation * est_centroid));
 }
 
+// The estimate's world-frame rotation errors E_k (estimate = E_k * truth)
+// with their slow part S_k taken out: S_k^-1 E_k, S_k a line fitted through
+// the errors near t_k in the tangent space at E_k, with Gaussian weights of
+// sigma `slow_s` in time (a local line keeps a steady drift whole up to the
+// ends, where a plain average would lag). Used for the drift left after an
+// ideal correction of slow error.
+std::vector<SO3d> WithoutSlowError(const std::vector<SO3d>& errors,
+                                   const std::vector<double>& timestamps_s, double slow_s) {
+  std::vector<SO3d> fast(errors.size());
+  size_t begin = 0;
+  for (size_t k = 0; k < errors.size(); ++k) {
+    const double t = timestamps_s[k];
+    while (timestamps_s[begin] < t - 3.0 * slow_s) ++begin;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+    Eigen::Vector3d sv = Eigen::Vector3d::Zero(), stv = Eigen::Vector3d::Zero();
+    for (size_t j = begin; j < errors.size() && timestamps_s[j] <= t + 3.0 * slow_s; ++j) {
+      const double dt = timestamps_s[j] - t;
+      const double w = std::exp(-0.5 * dt * dt / (slow_s * slow_s));
+      const Eigen::Vector3d v = (errors[k].inverse() * errors[j]).Log();
+      s0 += w;
+      s1 += w * dt;
+      s2 += w * dt * dt;
+      sv += w * v;
+      stv += w * dt * v;
+    }
+    // Weighted least squares of v = a + b dt; a is the line at t_k.
+    const double det = s0 * s2 - s1 * s1;
+    const Eigen::Vector3d a =
+        det > 1e-12 * s0 * s0 ? ((s2 * sv - s1 * stv) / det).eval() : (sv / s0).eval();
+    const SO3d slow = errors[k] * SO3d::Exp(a);
+    fast[k] = slow.inverse() * errors[k];
+  }
+  return fast;
+}
+
 }  // namespace
 
 bool TrajectoryEvalOptions::Check(std::string* why) const {
@@ -90,6 +125,10 @@ bool TrajectoryEvalOptions::Check(std::string* why) const {
   }
   if (max_missing_frames < 0 || !(reset_jump_factor > 0.0) || !(reset_rotation_deg > 0.0)) {
     *why = "break thresholds must be positive";
+    return false;
+  }
+  if (!(slow_error_s > 0.0)) {
+    *why = "the slow error's time scale must be positive";
     return false;
   }
   return true;
@@ -200,14 +239,23 @@ StatusOr<TrajectoryEvalResult> EvaluateTrajectory(const std::vector<TimedPose>& 
     if (jumped || spun) ++result.resets;
   }
   result.breaks = result.gaps + result.resets;
+  result.slow_error_s = options.slow_error_s;
 
-  // Relative pose errors over time windows.
+  // Relative pose errors over time windows. Over a pair (k, l) the rotation
+  // error is the angle of E_k^-1 E_l, E the world-frame error.
   const double scale = gt_from_est.scale();
+  std::vector<SO3d> world_errors;
+  for (size_t k = 0; k < gt.size(); ++k) {
+    world_errors.push_back(aligned_rotations[k] * gt[k].rotation().inverse());
+  }
+  const std::vector<SO3d> fast_errors =
+      WithoutSlowError(world_errors, result.timestamps_s, options.slow_error_s);
   for (double window : options.rpe_windows_s) {
     RelativePoseError rpe;
     rpe.window_s = window;
     std::vector<double> translation_errors;
     std::vector<double> rotation_errors;
+    double fast_rotation_sum = 0.0;
     double distance_sum = 0.0;
     size_t l = 0;
     for (size_t k = 0; k < gt.size(); ++k) {
@@ -221,6 +269,7 @@ StatusOr<TrajectoryEvalResult> EvaluateTrajectory(const std::vector<TimedPose>& 
       const SE3d est_rel = est[k].inverse() * est[l];
       translation_errors.push_back((gt_rel.translation() - scale * est_rel.translation()).norm());
       rotation_errors.push_back(AngularDistance(gt_rel.rotation(), est_rel.rotation()) * kRadToDeg);
+      fast_rotation_sum += AngularDistance(fast_errors[k], fast_errors[l]) * kRadToDeg;
       double distance = 0.0;
       for (size_t m = k + 1; m <= l; ++m)
         distance += (gt_positions[m] - gt_positions[m - 1]).norm();
@@ -236,6 +285,7 @@ StatusOr<TrajectoryEvalResult> EvaluateTrajectory(const std::vector<TimedPose>& 
       double mean_rotation = 0.0;
       for (double e : rotation_errors) mean_rotation += e;
       rpe.rotation_deg_per_s = mean_rotation / rpe.pairs / window;
+      rpe.fast_rotation_deg_per_s = fast_rotation_sum / rpe.pairs / window;
     }
     result.rpe.push_back(rpe);
   }

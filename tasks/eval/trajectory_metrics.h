@@ -31,6 +31,10 @@ struct TrajectoryEvalOptions {
   double reset_jump_factor = 10.0;
   double min_reset_jump_m = 0.05;
   double reset_rotation_deg = 15.0;
+  // The estimate's rotation error slower than this [s] (a local line fitted
+  // with Gaussian weights of this sigma in time) is taken out for
+  // RelativePoseError::fast_rotation_deg_per_s.
+  double slow_error_s = 1.0;
 
   bool Check(std::string* why) const;
 };
@@ -42,6 +46,11 @@ struct RelativePoseError {
   double translation_percent = 0.0;  // RMSE over the mean true distance travelled [%].
   double rotation_rmse_deg = 0.0;
   double rotation_deg_per_s = 0.0;  // Mean rotation error over the window / window.
+  // The same with the estimate's rotation error slower than slow_error_s
+  // taken out: the drift that would remain if every slower error were
+  // corrected, a bound on what loop closure or any global correction can
+  // do over this window.
+  double fast_rotation_deg_per_s = 0.0;
 };
 
 struct TrajectoryEvalResult {
@@ -57,9 +66,10 @@ struct TrajectoryEvalResult {
   double rotation_rmse_deg = 0.0;  // Absolute, after aligning the orientations on their own.
   double rotation_max_deg = 0.0;
   std::vector<RelativePoseError> rpe;
-  int gaps = 0;    // Runs of missing frames longer than allowed.
-  int resets = 0;  // Jumps of the estimate.
-  int breaks = 0;  // gaps + resets.
+  double slow_error_s = 0.0;  // TrajectoryEvalOptions::slow_error_s, for the report.
+  int gaps = 0;               // Runs of missing frames longer than allowed.
+  int resets = 0;             // Jumps of the estimate.
+  int breaks = 0;             // gaps + resets.
   // Per matched frame, for plots.
   std::vector<double> timestamps_s;
   std::vector<Eigen::Vector3d> gt_positions;

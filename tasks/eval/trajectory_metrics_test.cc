@@ -98,6 +98,56 @@ TEST(TrajectoryMetricsTest, KnownNoiseGivesExpectedRmse) {
   EXPECT_LT(result->rotation_rmse_deg, 1e-6);
 }
 
+// gt with a world-frame rotation error on each pose: a steady drift of
+// `drift_deg_per_s` about a tilted axis, and independent noise of
+// `noise_deg` a frame on each axis.
+std::vector<TimedPose> WithRotationError(const std::vector<TimedPose>& gt, double drift_deg_per_s,
+                                         double noise_deg, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, noise_deg * M_PI / 180.0);
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.2, 1.0, 0.3).normalized();
+  std::vector<TimedPose> est = gt;
+  for (TimedPose& pose : est) {
+    const SO3d error = SO3d::Exp(axis * drift_deg_per_s * M_PI / 180.0 * pose.timestamp_s) *
+                       SO3d::Exp(Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+    pose.world_from_cam =
+        SE3d(error * pose.world_from_cam.rotation(), pose.world_from_cam.translation());
+  }
+  return est;
+}
+
+TEST(TrajectoryMetricsTest, FastRotationDriftLeavesOutTheSlowError) {
+  const std::vector<TimedPose> gt = WalkingPath(1800);
+  TrajectoryEvalOptions options;
+  options.rpe_windows_s = {1.0, 5.0};
+  // A steady drift of 0.2 deg/s is all slow: nothing of it is fast, at any
+  // window and up to the ends.
+  auto drift = EvaluateTrajectory(gt, WithRotationError(gt, 0.2, 0.0, 1), options);
+  ASSERT_TRUE(drift.ok());
+  for (const RelativePoseError& rpe : drift->rpe) {
+    EXPECT_NEAR(rpe.rotation_deg_per_s, 0.2, 1e-3) << rpe.window_s;
+    EXPECT_LT(rpe.fast_rotation_deg_per_s, 1e-3) << rpe.window_s;
+  }
+  // Frame noise is all fast: the plain and the fast drift agree.
+  auto noise = EvaluateTrajectory(gt, WithRotationError(gt, 0.0, 0.05, 2), options);
+  ASSERT_TRUE(noise.ok());
+  for (const RelativePoseError& rpe : noise->rpe) {
+    EXPECT_NEAR(rpe.fast_rotation_deg_per_s, rpe.rotation_deg_per_s, 0.05 * rpe.rotation_deg_per_s)
+        << rpe.window_s;
+  }
+  // Both: the fast drift is the noise's, the plain one far above it.
+  auto both = EvaluateTrajectory(gt, WithRotationError(gt, 0.2, 0.05, 2), options);
+  ASSERT_TRUE(both.ok());
+  for (size_t w = 0; w < both->rpe.size(); ++w) {
+    EXPECT_NEAR(both->rpe[w].fast_rotation_deg_per_s, noise->rpe[w].fast_rotation_deg_per_s,
+                0.05 * noise->rpe[w].fast_rotation_deg_per_s)
+        << both->rpe[w].window_s;
+    EXPECT_GT(both->rpe[w].rotation_deg_per_s, 1.5 * noise->rpe[w].rotation_deg_per_s);
+  }
+  options.slow_error_s = 0.0;
+  EXPECT_FALSE(EvaluateTrajectory(gt, gt, options).ok());
+}
+
 TEST(TrajectoryMetricsTest, StandingCameraAlignsByRotation) {
   std::vector<TimedPose> gt;
   std::vector<TimedPose> est;
