@@ -144,6 +144,13 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
   app.add_flag_function(
       "--no-reinit", [options](int64_t) { options->engine.reinitialize = false; },
       "Do not re-estimate the translation after a rotation correction");
+  app.add_option("--loop-gauge-sigma", options->engine.loop.gauge_sigma_deg,
+                 "Let the floor and the edges turn each averaged window as a whole, its oldest "
+                 "keyframe held at this sigma [deg]; 0 holds it fixed. For recordings of a minute "
+                 "or more: less heading drift over tens of seconds, a little more rotation error "
+                 "over the first seconds (docs/egomotion.md)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
 }
 
 StatusOr<TrajectoryRun> ComputeTrajectory(const std::string& input,

@@ -40,10 +40,11 @@ bool LoopClosureOptions::Check(std::string* why) const {
       !(fast_turn_deg_per_s > 0.0) || !(min_2d_sigma_deg > 0.0) || !(direct_loop_sigma_deg > 0.0) ||
       !(direct_loop_sigma_per_deg >= 0.0) || !(max_loop_sigmas > 0.0) ||
       !(min_chain_to_loop_variance >= 0.0) || !(floor_prior_sigma_deg > 0.0) ||
-      !(edges_prior_sigma_deg > 0.0) || !(prior_offset_sigma_deg > 0.0)) {
+      !(edges_prior_sigma_deg > 0.0) || !(prior_offset_sigma_deg > 0.0) ||
+      !(gauge_sigma_deg >= 0.0)) {
     *why =
         "loop closure: disagreement, loop, prior and 2D sigmas must be positive, odometry "
-        "sigmas and the variance ratio >= 0";
+        "and gauge sigmas and the variance ratio >= 0";
     return false;
   }
   return pairwise.Check(why) && averaging.Check(why);
@@ -247,18 +248,25 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
 
 std::optional<LocalLoopCloser::Correction> LocalLoopCloser::Average(int loops) {
   // Cameras are the window's keyframes, oldest first (the gauge); the
-  // averaging works on cam_from_world.
+  // averaging works on cam_from_world. With a soft gauge, camera 0 is a
+  // fixed copy of the oldest keyframe, joined to it by an edge of
+  // gauge_sigma_deg, and the keyframes follow from camera 1.
+  const int first = options_.gauge_sigma_deg > 0.0 ? 1 : 0;
   std::vector<SO3d> initial;
-  initial.reserve(nodes_.size());
+  initial.reserve(nodes_.size() + 1);
+  if (first == 1) initial.push_back(nodes_.front().world_from_keyframe.inverse());
   for (const Node& node : nodes_) initial.push_back(node.world_from_keyframe.inverse());
-  auto index_of = [this](int id) {
+  auto index_of = [this, first](int id) {
     for (size_t k = 0; k < nodes_.size(); ++k) {
-      if (nodes_[k].id == id) return static_cast<int>(k);
+      if (nodes_[k].id == id) return static_cast<int>(k) + first;
     }
     return -1;
   };
   std::vector<RelativeRotation> edges;
-  edges.reserve(edges_.size());
+  edges.reserve(edges_.size() + 1);
+  if (first == 1) {
+    edges.push_back({0, 1, SO3d(), InverseVariance(options_.gauge_sigma_deg)});
+  }
   for (const Edge& e : edges_) {
     const int i = index_of(e.from);
     const int j = index_of(e.to);
@@ -272,10 +280,10 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::Average(int loops) {
   }
   std::vector<RotationPrior> priors;
   if (options_.absolute_priors) {
-    // The gauge's priors inform only their offsets.
-    for (size_t k = options_.prior_offsets ? 0 : 1; k < nodes_.size(); ++k) {
+    // A fixed gauge's priors inform only their offsets.
+    for (size_t k = options_.prior_offsets || first == 1 ? 0 : 1; k < nodes_.size(); ++k) {
       for (const AbsoluteReference& reference : nodes_[k].absolute) {
-        priors.push_back({static_cast<int>(k), reference.world_from_keyframe.inverse(),
+        priors.push_back({static_cast<int>(k) + first, reference.world_from_keyframe.inverse(),
                           reference.axes, InverseVariance(reference.sigma_deg),
                           options_.prior_offsets ? reference.group : -1});
       }
@@ -295,7 +303,7 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::Average(int loops) {
   correction.loops = loops;
   double largest_deg = 0.0;
   for (size_t k = 0; k < nodes_.size(); ++k) {
-    const SO3d world_from_keyframe = result->cam_from_world[k].inverse();
+    const SO3d world_from_keyframe = result->cam_from_world[k + first].inverse();
     largest_deg = std::max(
         largest_deg, AngularDistance(world_from_keyframe, nodes_[k].world_from_keyframe) / kDegree);
     nodes_[k].world_from_keyframe = world_from_keyframe;

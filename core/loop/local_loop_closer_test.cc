@@ -128,6 +128,9 @@ TEST(LocalLoopCloser, OptionsCheck) {
   options.prior_offset_sigma_deg = 0.0;
   EXPECT_FALSE(options.Check(&why));
   EXPECT_NE(why.find("prior and 2D sigmas must be positive"), std::string::npos) << why;
+  options = LoopClosureOptions();
+  options.gauge_sigma_deg = -0.1;
+  EXPECT_FALSE(options.Check(&why));
 }
 
 TEST(LocalLoopCloser, ASweepBackClosesLoopsAndRemovesTheDrift) {
@@ -359,6 +362,34 @@ TEST(LocalLoopCloser, ABiasAllEdgeReferencesShareMovesNoKeyframe) {
   no_offsets.prior_offsets = false;
   const ChainResult bent = RunChain(no_offsets, kGlanceTruth, kGlanceOdometry, biased, true);
   EXPECT_GT(YawErrorDeg(bent.corrected.back(), 0.0), 0.3);
+}
+
+TEST(LocalLoopCloser, ASoftGaugeLetsAgreeingReferencesTurnTheWholeWindow) {
+  // A steady view whose tracking is right from keyframe to keyframe but
+  // started 1 deg off in yaw; a Manhattan frame on every keyframe reads the
+  // truth. With the oldest keyframe fixed the window keeps the degree
+  // (their agreement goes into the references' shared offset); with a soft
+  // gauge the window turns towards them, the oldest keyframe too.
+  const std::vector<double> truth(12, 0.0);
+  const std::vector<double> odometry(12, 1.0);
+  std::vector<std::vector<LocalLoopCloser::AbsoluteReference>> references(truth.size());
+  for (auto& reference : references) {
+    reference.push_back({SO3d(), Eigen::Matrix3d::Identity(), 0.3, /*group=*/1});
+  }
+  const ChainResult fixed = RunChain(LoopsOn(), truth, odometry, references, true);
+  ASSERT_GT(fixed.stats.averagings, 3);
+  LoopClosureOptions soft_options = LoopsOn();
+  soft_options.gauge_sigma_deg = 0.2;
+  const ChainResult soft = RunChain(soft_options, truth, odometry, references, true);
+  ASSERT_EQ(soft.stats.averagings, fixed.stats.averagings);
+  EXPECT_GT(YawErrorDeg(fixed.corrected.front(), 0.0), 0.99);
+  EXPECT_GT(YawErrorDeg(fixed.corrected.back(), 0.0), 0.9);
+  EXPECT_LT(YawErrorDeg(soft.corrected.front(), 0.0), 0.5);
+  EXPECT_LT(YawErrorDeg(soft.corrected.back(), 0.0), 0.5);
+  // The tracking was right: the window turns as a whole, unbent.
+  for (size_t k = 1; k < soft.corrected.size(); ++k) {
+    EXPECT_LT(AngularDistance(soft.corrected[k - 1], soft.corrected[k]) / kDegree, 0.05) << k;
+  }
 }
 
 }  // namespace
