@@ -125,10 +125,13 @@ bool EgomotionOptions::Check(std::string* why) const {
   }
   if (check_keyframe_rotations &&
       (rotation_check_span < 1 || !(rotation_check_prior_veto_deg >= 0.0) ||
-       rotation_check_triangle_min_inliers < 5 || !rotation_check.Check(why))) {
+       !(rotation_check_edges_veto_deg >= 0.0) || rotation_check_triangle_min_inliers < 5 ||
+       !rotation_check.Check(why))) {
     if (rotation_check_span < 1) *why = "rotation_check_span must be at least 1";
     if (rotation_check_triangle_min_inliers < 5)
       *why = "rotation_check_triangle_min_inliers must be at least 5";
+    if (!(rotation_check_edges_veto_deg >= 0.0))
+      *why = "rotation_check_edges_veto_deg must be >= 0";
     if (!(rotation_check_prior_veto_deg >= 0.0))
       *why = "rotation_check_prior_veto_deg must be >= 0";
     return false;
@@ -842,7 +845,8 @@ class EgomotionEstimator::Impl {
     children_.emplace(active_.keyframe->id,
                       ChildKeyframe{active_.keyframe->frame_index, keyframe->id, index,
                                     frame_from_keyframe.rotation()});
-    CheckKeyframeRotation(working, keyframe->id, index, &world_from_new);
+    const std::optional<ManhattanFit> edges = FitEdges(working, keyframe->id);
+    CheckKeyframeRotation(working, keyframe->id, index, edges, &world_from_new);
     const FloorCorrection floor = CorrectionFromFloor();
     world_from_new.set_scale(world_from_new.scale() * floor.scale);
     bool absolutely_corrected = false;
@@ -854,7 +858,7 @@ class EgomotionEstimator::Impl {
     }
     std::vector<LocalLoopCloser::AbsoluteReference> references;
     if (const std::optional<SO3d> turn =
-            CorrectionFromEdges(working, keyframe->id, world_from_new, &references)) {
+            CorrectionFromEdges(edges, keyframe->id, world_from_new, &references)) {
       absolutely_corrected = true;
       SpreadCorrection(active_.keyframe->frame_index, index, *turn);
       world_from_new = Sim3d(world_from_new.scale(), *turn * world_from_new.rotation(),
@@ -1001,23 +1005,30 @@ class EgomotionEstimator::Impl {
     }
   }
 
-  // The rotation correction of a new keyframe from its straight edges
-  // (EgomotionOptions::manhattan): none when they give no Manhattan frame,
-  // while the reference forms, or when it agrees with the estimate. Adds
-  // the Manhattan frame's measurement of the keyframe's rotation to
-  // `references` (for the loop closer's averaging).
-  std::optional<SO3d> CorrectionFromEdges(
-      const cv::Mat& working, int id, const Sim3d& world_from_new,
-      std::vector<LocalLoopCloser::AbsoluteReference>* references) {
+  // The Manhattan frame of a new keyframe's straight edges
+  // (EgomotionOptions::manhattan), if they give one.
+  std::optional<ManhattanFit> FitEdges(const cv::Mat& working, int id) {
     if (!options_.manhattan) return std::nullopt;
     const Clock::time_point start = Clock::now();
     const std::vector<LineObservation> lines =
         DetectLines(working, working_camera(), options_.manhattan_lines);
-    const std::optional<ManhattanFit> fit = FitManhattanFrame(
-        lines, options_.manhattan_lines, options_.seed + static_cast<uint64_t>(id));
+    std::optional<ManhattanFit> fit = FitManhattanFrame(lines, options_.manhattan_lines,
+                                                        options_.seed + static_cast<uint64_t>(id));
+    if (fit) ++summary_.manhattan_frames;
+    summary_.time_s["manhattan"] += SecondsSince(start);
+    return fit;
+  }
+
+  // The rotation correction of a new keyframe from its edges' Manhattan
+  // frame `fit` (FitEdges): none without one, while the reference forms, or
+  // when it agrees with the estimate. Adds the Manhattan frame's
+  // measurement of the keyframe's rotation to `references` (for the loop
+  // closer's averaging).
+  std::optional<SO3d> CorrectionFromEdges(
+      const std::optional<ManhattanFit>& fit, int id, const Sim3d& world_from_new,
+      std::vector<LocalLoopCloser::AbsoluteReference>* references) {
     std::optional<SO3d> correction;
     if (fit) {
-      ++summary_.manhattan_frames;
       const SO3d turn = manhattan_.Update(world_from_new.rotation(), fit->cam_from_manhattan);
       EGO_LOG(kDebug) << "edges of keyframe " << id << ": " << fit->lines_per_axis[0] << "/"
                       << fit->lines_per_axis[1] << "/" << fit->lines_per_axis[2] << " of "
@@ -1034,7 +1045,6 @@ class EgomotionEstimator::Impl {
                                options_.loop.edges_prior_sigma_deg, kEdgeReferences});
       }
     }
-    summary_.time_s["manhattan"] += SecondsSince(start);
     return correction;
   }
 
@@ -1128,7 +1138,7 @@ class EgomotionEstimator::Impl {
   // CheckRotation says so, the new keyframe's world rotation becomes the old
   // one's composed with the 2D rotation; its position stays.
   void CheckKeyframeRotation(const cv::Mat& working, int id, int64_t frame_index,
-                             Sim3d* world_from_new) {
+                             const std::optional<ManhattanFit>& edges, Sim3d* world_from_new) {
     if (!options_.check_keyframe_rotations) return;
     const Clock::time_point start = Clock::now();
     auto features = std::make_shared<const PairwiseFeatures>(
@@ -1170,6 +1180,22 @@ class EgomotionEstimator::Impl {
         if (to_tracked <= options_.rotation_check_prior_veto_deg && to_2d > to_tracked) {
           check.replace = false;
           vetoed = true;
+          ++summary_.rotation_checks_vetoed;
+        }
+      }
+      // The edges' veto: the new keyframe's Manhattan frame says its tracked
+      // world rotation is right, and the 2D one is farther from it.
+      bool edges_agree = false;
+      if (check.replace && edges && options_.rotation_check_edges_veto_deg > 0.0) {
+        const SO3d world_from_2d = world_from_old * check.rotation.b_from_a.inverse();
+        const std::optional<double> to_tracked =
+            manhattan_.AngleOffDeg(world_from_new->rotation(), edges->cam_from_manhattan);
+        const std::optional<double> to_2d =
+            manhattan_.AngleOffDeg(world_from_2d, edges->cam_from_manhattan);
+        if (to_tracked && to_2d && *to_tracked <= options_.rotation_check_edges_veto_deg &&
+            *to_2d > *to_tracked) {
+          check.replace = false;
+          edges_agree = true;
           ++summary_.rotation_checks_vetoed;
         }
       }
@@ -1228,6 +1254,7 @@ class EgomotionEstimator::Impl {
                               : std::string())
                       << (check.replace ? ", replaced" : "")
                       << (vetoed ? ", kept: the rotation priors agree with the tracked one" : "")
+                      << (edges_agree ? ", kept: the edges agree with the tracked one" : "")
                       << (open_triangle ? ", kept: the 2D triangle does not close" : "")
                       << (not_contradicted ? ", kept: the matches do not contradict it" : "");
       if (check.replace) {

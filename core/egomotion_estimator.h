@@ -97,6 +97,15 @@ struct EgomotionOptions {
   // truth; in the drift that the check is for (corridor_walk seed 1) the
   // priors are 1.5-3 deg from the tracked rotation. 0 turns the veto off [deg].
   double rotation_check_prior_veto_deg = 0.5;
+  // Nor when the new keyframe's straight edges (its Manhattan frame, with
+  // `manhattan` on) put its tracked world rotation within this of theirs and
+  // the 2D one farther: on the minute of sharp_turns seed 2 an essential
+  // matrix with 71 inliers and a sigma of 0.17 deg was 7.7 deg off where the
+  // tracked rotation was within 0.02 deg of the truth (67 of the 71 at it,
+  // 0.944 of the 0.95 that keeps it), and the edges, 0.2 deg from the
+  // tracked rotation, took the error out only a keyframe later, less their
+  // 1 deg deadband. 0 turns the veto off [deg].
+  double rotation_check_edges_veto_deg = 1.0;
   // And none when the 2D rotations parent -> new, grandparent -> parent and
   // grandparent -> new (all well determined) do not compose to within this
   // (a wrong essential matrix is rarely wrong the same way twice); 0 turns

@@ -227,5 +227,33 @@ TEST(EgomotionTest, LoopCorrectionsLeaveNoStepBetweenFrames) {
       << "without loop closure: " << without.eval.rpe[0].rotation_rmse_deg << " deg";
 }
 
+// A rotation check told to trust every 2D rotation 0.3 deg from the tracked
+// one: the edges of a keyframe that agree with its tracked rotation keep it
+// (rotation_check_edges_veto_deg), and the trajectory is better for it, the
+// depth-free rotations being the worse ones here (corridor_walk seed 2: 8
+// replacements, 0.49 deg RMS; with the veto none, 0.32 deg).
+TEST(EgomotionTest, EdgesThatAgreeWithTheTrackedRotationKeepItAgainstThe2DOne) {
+  EgomotionOptions options;
+  options.loop.detect_loops = false;
+  options.loop.average_rotations = false;
+  options.rotation_check.max_disagreement_deg = 0.3;
+  options.rotation_check.min_disagreement_sigmas = 0.0;
+  options.rotation_check.max_checked_inlier_ratio = 0.0;
+  options.rotation_check.max_posed_inlier_ratio = 0.0;
+  options.rotation_check_prior_veto_deg = 0.0;
+  options.rotation_check_triangle_deg = 0.0;
+  EgomotionOptions without_veto = options;
+  without_veto.rotation_check_edges_veto_deg = 0.0;
+  const RunResult kept = RunScenario("corridor_walk", 180, 2, /*blur=*/false, 0, 0, {}, options);
+  const RunResult replaced =
+      RunScenario("corridor_walk", 180, 2, /*blur=*/false, 0, 0, {}, without_veto);
+  SCOPED_TRACE("veto: " + kept.summary.BriefReport() + "; " + kept.eval.BriefReport() +
+               "\nwithout: " + replaced.summary.BriefReport() + "; " + replaced.eval.BriefReport());
+  EXPECT_GE(replaced.summary.rotation_checks_applied, 5);
+  EXPECT_LE(kept.summary.rotation_checks_applied, replaced.summary.rotation_checks_applied / 2);
+  EXPECT_GT(kept.summary.rotation_checks_vetoed, replaced.summary.rotation_checks_vetoed);
+  EXPECT_LT(kept.eval.rotation_rmse_deg, 0.8 * replaced.eval.rotation_rmse_deg);
+}
+
 }  // namespace
 }  // namespace ego

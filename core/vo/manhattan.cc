@@ -238,6 +238,13 @@ SO3d NearestManhattanSymmetry(const SO3d& cam_from_manhattan, const SO3d& world_
   return SO3d::FromMatrix(ProjectToRotation(cam_from_manhattan.matrix() * best));
 }
 
+std::optional<double> ManhattanTracker::AngleOffDeg(const SO3d& world_from_cam,
+                                                    const SO3d& cam_from_manhattan) const {
+  if (!has_reference()) return std::nullopt;
+  const SO3d aligned = NearestManhattanSymmetry(cam_from_manhattan, world_from_cam, reference_);
+  return AngularDistance(reference_ * aligned.inverse(), world_from_cam) / kRad;
+}
+
 SO3d ManhattanTracker::Update(const SO3d& world_from_cam, const SO3d& cam_from_manhattan) {
   last_measured_.reset();
   if (reference_count_ < options_.reference_keyframes) {

@@ -131,6 +131,11 @@ class ManhattanTracker {
   SO3d Update(const SO3d& world_from_cam, const SO3d& cam_from_manhattan);
 
   bool has_reference() const { return reference_count_ >= options_.reference_keyframes; }
+  // How far [deg] the camera's world rotation the edges `cam_from_manhattan`
+  // say is from `world_from_cam`, without updating anything; none while the
+  // reference forms.
+  std::optional<double> AngleOffDeg(const SO3d& world_from_cam,
+                                    const SO3d& cam_from_manhattan) const;
   double last_angle_deg() const { return last_angle_deg_; }  // Of the last measurement.
   // The world rotation of the last keyframe its edges say (no gain, no
   // deadband), when within the largest angle taken: a measurement of it.

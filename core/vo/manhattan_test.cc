@@ -158,5 +158,32 @@ TEST(Manhattan, TrackerCorrectsDriftAndWaitsForConfirmationBeyondTheGate) {
   }
 }
 
+TEST(Manhattan, AngleOffSaysHowFarAnEstimateIsFromTheEdgesAndChangesNothing) {
+  ManhattanCorrectionOptions options;
+  ManhattanTracker tracker(options);
+  const SO3d world_from_manhattan = SO3d::Exp(Eigen::Vector3d(0.0, 0.0, 0.4));
+  const auto seen = [&](const SO3d& world_from_cam) {
+    return world_from_cam.inverse() * world_from_manhattan;
+  };
+  const SO3d truth = SO3d::Exp(Eigen::Vector3d(0.1, 1.2, -0.2));
+  EXPECT_FALSE(tracker.AngleOffDeg(truth, seen(truth)).has_value());  // No reference yet.
+  for (int i = 0; i < options.reference_keyframes; ++i) {
+    const SO3d pose = SO3d::Exp(Eigen::Vector3d(0.05 * i, 0.3 * i, 0.0));
+    tracker.Update(pose, seen(pose));
+  }
+  // Two candidates for one keyframe, 0.3 and 7 deg off the truth: the edges
+  // rank them, and asking leaves the tracker as it was.
+  const SO3d near = SO3d::Exp(Eigen::Vector3d(0.0, 0.3, 0.0) * kRad) * truth;
+  const SO3d far = SO3d::Exp(Eigen::Vector3d(0.0, 7.0, 0.0) * kRad) * truth;
+  ASSERT_TRUE(tracker.AngleOffDeg(near, seen(truth)).has_value());
+  EXPECT_NEAR(*tracker.AngleOffDeg(near, seen(truth)), 0.3, 1e-6);
+  EXPECT_NEAR(*tracker.AngleOffDeg(far, seen(truth)), 7.0, 1e-6);
+  // Beyond the gate a first time: not taken (far off is not confirmed yet),
+  // which it would be had AngleOffDeg counted as a measurement.
+  EXPECT_EQ(tracker.off_run(), 0);
+  EXPECT_LT(tracker.Update(far, seen(truth)).Log().norm(), 1e-12);
+  EXPECT_EQ(tracker.off_run(), 1);
+}
+
 }  // namespace
 }  // namespace ego
