@@ -143,8 +143,14 @@ struct RotationCheckOptions {
   // direction, explains at least this fraction of the essential model's
   // inliers: the matches do not contradict it (a fast yaw trades against a
   // sideways step, and the essential matrix may settle on the other
-  // solution). 0 turns the test off [1].
-  double max_checked_inlier_ratio = 0.95;
+  // solution). 0.93, not 0.95: over a minute of sharp_turns seed 3 an
+  // essential matrix 4.2 deg off, with 54 inliers in a 200 deg/s turn,
+  // replaced a tracked rotation 0.07 deg off that explained 0.944 of them;
+  // wrong replacements let through measured 0.87-0.94, right ones 0.28-0.92
+  // (18 on the benchmark videos against ground truth; the highest 0.924, on
+  // street_walk seed 3), and the edges veto the others (EgomotionOptions::
+  // rotation_check_edges_veto_deg). 0 turns the test off [1].
+  double max_checked_inlier_ratio = 0.93;
   // First, given the checked pose's translation (CheckRotation's
   // translation_hint) and a 2D estimate of at least min_posed_inliers
   // inliers: the essential inliers of the checked pose itself, rotation and
