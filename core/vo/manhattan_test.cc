@@ -106,19 +106,33 @@ TEST(Manhattan, DetectsTheEdgesOfAFrontalGrid) {
   }
 }
 
-TEST(Manhattan, TrackerCorrectsDriftAndWaitsForConfirmationBeyondTheGate) {
+// A tracker in a world that is the Manhattan frame turned by some yaw, and
+// what a camera sees of it.
+struct TrackerWorld {
   ManhattanCorrectionOptions options;
-  ManhattanTracker tracker(options);
-  // The world is the Manhattan frame turned by some yaw; the camera moves.
-  const SO3d world_from_manhattan = SO3d::Exp(Eigen::Vector3d(0.0, 0.0, 0.4));
-  const auto seen = [&](const SO3d& world_from_cam) {
+  ManhattanTracker tracker{options};
+  SO3d world_from_manhattan = SO3d::Exp(Eigen::Vector3d(0.0, 0.0, 0.4));
+
+  SO3d Seen(const SO3d& world_from_cam) const {
     return world_from_cam.inverse() * world_from_manhattan;
-  };
-  for (int i = 0; i < options.reference_keyframes; ++i) {
-    const SO3d pose = SO3d::Exp(Eigen::Vector3d(0.05 * i, 0.3 * i, 0.0));
-    EXPECT_LT(tracker.Update(pose, seen(pose)).Log().norm(), 1e-12);
   }
-  ASSERT_TRUE(tracker.has_reference());
+  // The reference, from reference_keyframes keyframes of a moving camera;
+  // none of them is corrected.
+  void FormReference() {
+    for (int i = 0; i < options.reference_keyframes; ++i) {
+      const SO3d pose = SO3d::Exp(Eigen::Vector3d(0.05 * i, 0.3 * i, 0.0));
+      EXPECT_LT(tracker.Update(pose, Seen(pose)).Log().norm(), 1e-12);
+    }
+    ASSERT_TRUE(tracker.has_reference());
+  }
+};
+
+TEST(Manhattan, TrackerCorrectsDriftAndWaitsForConfirmationBeyondTheGate) {
+  TrackerWorld world;
+  world.FormReference();
+  const ManhattanCorrectionOptions& options = world.options;
+  ManhattanTracker& tracker = world.tracker;
+  const auto seen = [&](const SO3d& world_from_cam) { return world.Seen(world_from_cam); };
   // An estimate 3 deg off (in yaw, which the floor cannot see) turns
   // gain * (3 - deadband) towards the truth, about the same axis.
   const SO3d truth = SO3d::Exp(Eigen::Vector3d(0.1, 1.2, -0.2));
@@ -159,18 +173,12 @@ TEST(Manhattan, TrackerCorrectsDriftAndWaitsForConfirmationBeyondTheGate) {
 }
 
 TEST(Manhattan, AngleOffSaysHowFarAnEstimateIsFromTheEdgesAndChangesNothing) {
-  ManhattanCorrectionOptions options;
-  ManhattanTracker tracker(options);
-  const SO3d world_from_manhattan = SO3d::Exp(Eigen::Vector3d(0.0, 0.0, 0.4));
-  const auto seen = [&](const SO3d& world_from_cam) {
-    return world_from_cam.inverse() * world_from_manhattan;
-  };
+  TrackerWorld world;
+  ManhattanTracker& tracker = world.tracker;
+  const auto seen = [&](const SO3d& world_from_cam) { return world.Seen(world_from_cam); };
   const SO3d truth = SO3d::Exp(Eigen::Vector3d(0.1, 1.2, -0.2));
   EXPECT_FALSE(tracker.AngleOffDeg(truth, seen(truth)).has_value());  // No reference yet.
-  for (int i = 0; i < options.reference_keyframes; ++i) {
-    const SO3d pose = SO3d::Exp(Eigen::Vector3d(0.05 * i, 0.3 * i, 0.0));
-    tracker.Update(pose, seen(pose));
-  }
+  world.FormReference();
   // Two candidates for one keyframe, 0.3 and 7 deg off the truth: the edges
   // rank them, and asking leaves the tracker as it was.
   const SO3d near = SO3d::Exp(Eigen::Vector3d(0.0, 0.3, 0.0) * kRad) * truth;
