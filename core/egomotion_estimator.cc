@@ -1186,12 +1186,18 @@ class EgomotionEstimator::Impl {
       // The edges' veto: the new keyframe's Manhattan frame says its tracked
       // world rotation is right, and the 2D one is farther from it.
       bool edges_agree = false;
+      std::string edges_angles;
       if (check.replace && edges && options_.rotation_check_edges_veto_deg > 0.0) {
         const SO3d world_from_2d = world_from_old * check.rotation.b_from_a.inverse();
         const std::optional<double> to_tracked =
             manhattan_.AngleOffDeg(world_from_new->rotation(), edges->cam_from_manhattan);
         const std::optional<double> to_2d =
             manhattan_.AngleOffDeg(world_from_2d, edges->cam_from_manhattan);
+        if (to_tracked && to_2d) {
+          edges_angles = " (the edges " + std::to_string(*to_tracked) +
+                         " deg from the tracked one, " + std::to_string(*to_2d) +
+                         " from the 2D one)";
+        }
         if (to_tracked && to_2d && *to_tracked <= options_.rotation_check_edges_veto_deg &&
             *to_2d > *to_tracked) {
           check.replace = false;
@@ -1252,7 +1258,7 @@ class EgomotionEstimator::Impl {
                               ? " (" + std::to_string(check.checked_inliers) +
                                     " inliers at the tracked rotation)"
                               : std::string())
-                      << (check.replace ? ", replaced" : "")
+                      << edges_angles << (check.replace ? ", replaced" : "")
                       << (vetoed ? ", kept: the rotation priors agree with the tracked one" : "")
                       << (edges_agree ? ", kept: the edges agree with the tracked one" : "")
                       << (open_triangle ? ", kept: the 2D triangle does not close" : "")

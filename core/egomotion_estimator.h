@@ -99,12 +99,11 @@ struct EgomotionOptions {
   double rotation_check_prior_veto_deg = 0.5;
   // Nor when the new keyframe's straight edges (its Manhattan frame, with
   // `manhattan` on) put its tracked world rotation within this of theirs and
-  // the 2D one farther: on the minute of sharp_turns seed 2 an essential
-  // matrix with 71 inliers and a sigma of 0.17 deg was 7.7 deg off where the
-  // tracked rotation was within 0.02 deg of the truth (67 of the 71 at it,
-  // 0.944 of the 0.95 that keeps it), and the edges, 0.2 deg from the
-  // tracked rotation, took the error out only a keyframe later, less their
-  // 1 deg deadband. 0 turns the veto off [deg].
+  // the 2D one farther: over a minute of mixed_day seed 2 an essential
+  // matrix with 85 inliers was 8.3 deg off where the tracked rotation was
+  // within 0.02 deg of the truth and explained 0.87 of them, and the edges
+  // took the error out only a keyframe later, less their 1 deg deadband.
+  // 0 turns the veto off [deg].
   double rotation_check_edges_veto_deg = 1.0;
   // And none when the 2D rotations parent -> new, grandparent -> parent and
   // grandparent -> new (all well determined) do not compose to within this
