@@ -27,8 +27,11 @@ double InverseVariance(double sigma_deg) { return 1.0 / (sigma_deg * sigma_deg);
 }  // namespace
 
 bool LoopClosureOptions::Check(std::string* why) const {
-  if (!(window_s > 0.0) || !(min_loop_gap_s >= 0.0) || min_loop_gap_s >= window_s) {
-    *why = "loop closure: the window must be positive and longer than the loop gap";
+  if (!(window_s > 0.0) || !(min_loop_gap_s >= 0.0) || min_loop_gap_s >= window_s ||
+      !(averaging_window_s >= window_s)) {
+    *why =
+        "loop closure: the loop window must be positive and longer than the loop gap, the "
+        "averaging window at least the loop window";
     return false;
   }
   if (!(max_view_angle_deg > 0.0) || !(max_histogram_kl > 0.0) || max_loop_candidates < 0) {
@@ -123,13 +126,19 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
   ++stats_.keyframes;
   if (!parent_id || Find(*parent_id) == nullptr) Reset();
 
-  // Keyframes older than the window leave it, with their edges.
-  while (!nodes_.empty() && nodes_.front().timestamp_s < timestamp_s - options_.window_s) {
+  // Keyframes older than the averaging window leave it, with their edges;
+  // those older than the loop window keep no features.
+  while (!nodes_.empty() &&
+         nodes_.front().timestamp_s < timestamp_s - options_.averaging_window_s) {
     const int old = nodes_.front().id;
     nodes_.pop_front();
     edges_.erase(std::remove_if(edges_.begin(), edges_.end(),
                                 [old](const Edge& e) { return e.from == old || e.to == old; }),
                  edges_.end());
+  }
+  for (Node& old : nodes_) {
+    if (old.timestamp_s >= timestamp_s - options_.window_s) break;
+    old.features = PairwiseFeatures{};
   }
   // The parent may just have left the window: then the chain restarts here.
   const Node* parent = parent_id ? Find(*parent_id) : nullptr;
@@ -165,8 +174,8 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
     }
   }
 
-  // Loop candidates: older keyframes of the window looking the same way
-  // with a similar intensity histogram, most similar view first.
+  // Loop candidates: older keyframes of the loop window looking the same
+  // way with a similar intensity histogram, most similar view first.
   int loops = 0;
   int significant = 0;  // Loops that show drift.
   if (measure && options_.max_loop_candidates > 0) {
@@ -176,7 +185,10 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
     };
     std::vector<Candidate> candidates;
     for (const Node& old : nodes_) {
-      if (old.timestamp_s > timestamp_s - options_.min_loop_gap_s) continue;
+      if (old.timestamp_s > timestamp_s - options_.min_loop_gap_s ||
+          old.timestamp_s < timestamp_s - options_.window_s) {
+        continue;
+      }
       if (options_.keep_absolute_corrections && !options_.absolute_priors &&
           (node.absolutely_corrected || ChainHasAbsoluteCorrection(old.id))) {
         continue;

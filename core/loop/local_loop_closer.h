@@ -23,10 +23,11 @@ namespace ego {
 // consecutive keyframes, get a depth-free relative rotation from image
 // correspondences (EstimatePairwiseRotation); together with the odometry's
 // own relative rotations they form a view graph over the keyframes of the
-// last `window_s` seconds, whose absolute rotations are re-estimated by
-// robust rotation averaging (AverageRotations) whenever a loop closes. The
-// oldest keyframe of the window holds the gauge, so the correction never
-// moves what lies before the window.
+// last `averaging_window_s` seconds (loops are searched over the last
+// `window_s`), whose absolute rotations are re-estimated by robust rotation
+// averaging (AverageRotations) whenever a loop closes. The oldest keyframe
+// of the window holds the gauge, so the correction never moves what lies
+// before the window.
 struct LoopClosureOptions {
   // On by default since the corrections follow the odometry's own
   // uncertainty (docs/benchmarks.md, "Loop closure": never worse, better on
@@ -55,8 +56,14 @@ struct LoopClosureOptions {
   // [deg]; how they differ along the window moves them fully. (On
   // sharp_turns seed 1 the edges of a whole window read 0.66 deg off a
   // tracking that was right; without the offset the averaging bent the
-  // chain by 0.6 deg at the weakest edge, a fast turn, to meet them.)
-  bool prior_offsets = true;
+  // chain by 0.6 deg at the weakest edge, a fast turn, to meet them.) Off
+  // by default since the averaging window is 30 s and the edges' reference
+  // is formed over 15 keyframes: the offsets then keep out what the edges
+  // know absolutely, and over a minute of sharp_turns and mixed_day the
+  // drift over 30 s is 0.23-0.50x of the engine without loop closure with
+  // them off against 0.29-0.94x with them on (docs/egomotion.md, "Averaging
+  // window").
+  bool prior_offsets = false;
   double prior_offset_sigma_deg = 0.5;
   // Depth-free 2D rotations (EstimatePairwiseRotation) for loops that the
   // engine's measurement does not give, and between consecutive keyframes.
@@ -64,7 +71,16 @@ struct LoopClosureOptions {
   // odometry's rotations (docs/egomotion.md, "Loop closure").
   bool loop_2d = false;
   bool consecutive_edges = false;
-  double window_s = 10.0;            // Keyframes kept for loop search [s].
+  double window_s = 10.0;  // Keyframes searched for loops [s].
+  // Keyframes whose rotations the averaging re-estimates, with every edge
+  // and reference among them [s]; at least window_s. Loops are still only
+  // searched within window_s (the engine keeps depth maps for that long),
+  // but a longer graph lets a loop's correction and the floors' and edges'
+  // priors reach further back: over a minute of sharp_turns and mixed_day,
+  // 30 s roughly halves the drift over 30 s windows that 10 s leaves
+  // (docs/egomotion.md, "Averaging window"). A node costs a pose, its
+  // histogram and its edges, not an image.
+  double averaging_window_s = 30.0;
   double min_loop_gap_s = 1.5;       // A loop joins keyframes at least this far apart [s].
   double max_view_angle_deg = 30.0;  // Between the optical axes of a loop pair [deg].
   double max_histogram_kl = 0.5;     // Symmetric KL of the intensity histograms [nats].

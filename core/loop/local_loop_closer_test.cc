@@ -70,7 +70,8 @@ struct SweepResult {
   std::vector<SO3d> odometry;  // Drifting by 0.5 deg of yaw per keyframe.
   std::vector<SO3d> corrected;
   LoopClosureStats stats;
-  int max_keyframes = 0;  // In the loop closer's window at once.
+  int max_keyframes = 0;        // In the loop closer's window at once.
+  double max_loop_gap_s = 0.0;  // Between the keyframes of a loop candidate (exact_loops).
 };
 
 // A head sweep to the right and back, one keyframe every half second.
@@ -96,6 +97,8 @@ SweepResult RunSweep(LoopClosureOptions options, bool exact_loops = false) {
     LocalLoopCloser::LoopMeasurer measurer;
     if (exact_loops) {
       measurer = [&sweep, k](int old_id) {
+        sweep.max_loop_gap_s =
+            std::max(sweep.max_loop_gap_s, 0.5 * static_cast<double>(static_cast<int>(k) - old_id));
         return std::optional<LocalLoopCloser::Measurement>(
             {sweep.truth[k].inverse() * sweep.truth[static_cast<size_t>(old_id)], 0.05});
       };
@@ -129,6 +132,10 @@ TEST(LocalLoopCloser, OptionsCheck) {
   EXPECT_FALSE(options.Check(&why));
   EXPECT_NE(why.find("prior and 2D sigmas must be positive"), std::string::npos) << why;
   options = LoopClosureOptions();
+  options.averaging_window_s = options.window_s - 1.0;
+  EXPECT_FALSE(options.Check(&why));
+  EXPECT_NE(why.find("averaging window at least the loop window"), std::string::npos) << why;
+  options = LoopClosureOptions();
   options.gauge_sigma_deg = -0.1;
   EXPECT_FALSE(options.Check(&why));
 }
@@ -139,7 +146,7 @@ TEST(LocalLoopCloser, ASweepBackClosesLoopsAndRemovesTheDrift) {
   options.odometry_sigma_deg = 0.5;
   options.odometry_sigma_per_deg = 0.0;
   const SweepResult sweep = RunSweep(options);
-  EXPECT_GT(sweep.stats.loops, 0);
+  EXPECT_GT(sweep.stats.candidates, 0);
   EXPECT_GT(sweep.stats.averagings, 0);
   const size_t last = sweep.truth.size() - 1;
   const double drifted_deg = AngularDistance(sweep.odometry[last], sweep.truth[last]) / kDegree;
@@ -158,7 +165,7 @@ TEST(LocalLoopCloser, LoopsMeasuredByTheEngineAreUsed) {
   options.odometry_sigma_deg = 0.5;  // As the test's odometry drifts.
   options.odometry_sigma_per_deg = 0.0;
   const SweepResult sweep = RunSweep(options, /*exact_loops=*/true);
-  EXPECT_GT(sweep.stats.loops, 0);
+  EXPECT_GT(sweep.stats.candidates, 0);
   EXPECT_EQ(sweep.stats.consecutive_edges, 0);
   const size_t last = sweep.truth.size() - 1;
   const double corrected_deg = AngularDistance(sweep.corrected[last], sweep.truth[last]) / kDegree;
@@ -183,13 +190,26 @@ TEST(LocalLoopCloser, AblationsLeaveTheOdometryAlone) {
   }
 }
 
-TEST(LocalLoopCloser, KeyframesLeaveTheWindow) {
+TEST(LocalLoopCloser, KeyframesLeaveTheWindows) {
   LoopClosureOptions options = LoopsOn();
   options.window_s = 2.0;
+  options.averaging_window_s = 2.0;
   options.min_loop_gap_s = 1.0;
-  const SweepResult sweep = RunSweep(options);
+  const SweepResult sweep = RunSweep(options, true);
   // Keyframes 0.5 s apart: at most five in a 2 s window.
   EXPECT_EQ(sweep.max_keyframes, 5);
+  EXPECT_GT(sweep.stats.candidates, 0);
+  EXPECT_LE(sweep.max_loop_gap_s, 2.0);
+  // A longer averaging window keeps all nine keyframes, but loops are still
+  // searched within the loop window only.
+  options.averaging_window_s = 4.0;
+  const SweepResult longer = RunSweep(options, true);
+  EXPECT_EQ(longer.max_keyframes, 9);
+  EXPECT_GT(longer.stats.candidates, 0);
+  EXPECT_LE(longer.max_loop_gap_s, 2.0);
+  // With both at 4 s the sweep's return closes on its start, 4 s back.
+  options.window_s = 4.0;
+  EXPECT_GT(RunSweep(options, true).max_loop_gap_s, 3.9);
   EXPECT_EQ(RunSweep(LoopsOn()).max_keyframes, 9);
 }
 
@@ -352,8 +372,8 @@ TEST(LocalLoopCloser, ABiasAllEdgeReferencesShareMovesNoKeyframe) {
   for (auto& references : biased) {
     references.push_back({Yaw(0.6), Eigen::Matrix3d::Identity(), 0.3, /*group=*/1});
   }
-  const LoopClosureOptions options = LoopsOn();
-  ASSERT_TRUE(options.prior_offsets);
+  LoopClosureOptions options = LoopsOn();
+  options.prior_offsets = true;
   const ChainResult shared = RunChain(options, kGlanceTruth, kGlanceOdometry, biased, true);
   EXPECT_GT(shared.stats.averagings, 0);
   EXPECT_LT(YawErrorDeg(shared.corrected.back(), 0.0), 0.15);
@@ -376,9 +396,11 @@ TEST(LocalLoopCloser, ASoftGaugeLetsAgreeingReferencesTurnTheWholeWindow) {
   for (auto& reference : references) {
     reference.push_back({SO3d(), Eigen::Matrix3d::Identity(), 0.3, /*group=*/1});
   }
-  const ChainResult fixed = RunChain(LoopsOn(), truth, odometry, references, true);
+  LoopClosureOptions fixed_options = LoopsOn();
+  fixed_options.prior_offsets = true;
+  const ChainResult fixed = RunChain(fixed_options, truth, odometry, references, true);
   ASSERT_GT(fixed.stats.averagings, 3);
-  LoopClosureOptions soft_options = LoopsOn();
+  LoopClosureOptions soft_options = fixed_options;
   soft_options.gauge_sigma_deg = 0.2;
   const ChainResult soft = RunChain(soft_options, truth, odometry, references, true);
   ASSERT_EQ(soft.stats.averagings, fixed.stats.averagings);

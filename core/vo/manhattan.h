@@ -96,12 +96,17 @@ struct ManhattanCorrectionOptions {
   // whole error beyond the deadband is corrected at once; the deadband is
   // what the real GoPro clip needs (its edges disagree with the IMU by
   // 0.4-1 deg: a 0.5 deg deadband doubled its rotation error).
-  int reference_keyframes = 5;  // Their mean Manhattan frame is the reference [keyframes].
-  double gain = 1.0;            // [1]
-  double deadband_deg = 1.0;    // [deg]
-  double max_deg = 5.0;         // Farther ones wait for confirmation [deg].
-  int confirm_keyframes = 2;    // In a row beyond max_deg, agreeing [keyframes].
-  double agree_deg = 2.0;       // Between consecutive ones [deg].
+  // Their mean Manhattan frame is the reference [keyframes]. A fit's error
+  // repeats while the view does; 15 keyframes (3-4 s of a walk with head
+  // turns) see several views: with 5, the absolute priors of the averaging
+  // carried a 0.1 deg error of the reference into the first 20 s of
+  // mixed_day seeds 1-3 (docs/egomotion.md, "Averaging window").
+  int reference_keyframes = 15;
+  double gain = 1.0;          // [1]
+  double deadband_deg = 1.0;  // [deg]
+  double max_deg = 5.0;       // Farther ones wait for confirmation [deg].
+  int confirm_keyframes = 2;  // In a row beyond max_deg, agreeing [keyframes].
+  double agree_deg = 2.0;     // Between consecutive ones [deg].
   // Largest confirmed angle: the GoPro clip has two keyframes in a row
   // whose edges agree on a frame 37 deg off (a building at an angle) [deg].
   double confirmed_max_deg = 20.0;
