@@ -135,10 +135,10 @@ struct LoopClosureOptions {
   // the absolute priors can also turn the window as a whole. Averaging after
   // averaging, the window then follows what the priors agree on, their
   // shared bias included: over a minute of sharp_turns and mixed_day at 0.2
-  // deg the drift over 30 s is 0.31-0.82x of the engine without loop
-  // closure (0.50-0.94x with the gauge fixed), but on mixed_day's first
-  // 20 s and the GoPro clip the rotation error rises (docs/egomotion.md,
-  // "Soft gauge"). Off by default.
+  // deg (b3c15f8) the drift over 30 s is 0.26-0.51x of the engine without
+  // loop closure, no better than with the gauge fixed (0.26-0.52x), and the
+  // rotation error of sharp_turns seed 1 rises 0.170 -> 0.212 deg
+  // (docs/benchmarks.md, "Loop closure"). Off by default.
   double gauge_sigma_deg = 0.0;
   double min_2d_sigma_deg = 0.5;
   double sigma_2d_factor = 4.0;  // Applied to the 2D estimate's own sigma [1].

@@ -38,7 +38,13 @@ struct LineObservation {
 };
 
 struct ManhattanOptions {
-  double detect_scale = 0.5;       // The working image is scaled by it for detection [1].
+  // The working image is scaled by it for detection [1]. Edges found at
+  // full size measure the rotation better than at half size: over a minute
+  // of sharp_turns the rotation error of the full engine falls 0.16-0.24
+  // -> 0.10-0.12 deg, for 13 ms a keyframe more (2 ms a frame: LSD on four
+  // times the pixels). Longer edges only (36 or 48 px) lose the blurred
+  // videos' fast turns (docs/egomotion.md, "Rotation from the edges").
+  double detect_scale = 1.0;
   double min_length_px = 24.0;     // Shortest edge used, in the working image [px].
   int max_lines = 400;             // The longest ones are kept [lines].
   int ransac_iterations = 300;     // Of the from-scratch fit [samples].
