@@ -106,6 +106,60 @@ TEST(Manhattan, DetectsTheEdgesOfAFrontalGrid) {
   }
 }
 
+// A wall of tiles seen by a camera turned by `world_from_cam`: the wall is
+// the plane z = 3 of the world, its tile edges along the world's x and y.
+cv::Mat TiledWall(const PinholeCamera& camera, const SO3d& world_from_cam) {
+  cv::Mat texture(1200, 1200, CV_8UC1, cv::Scalar(60));
+  for (int y = 10; y < 1200; y += 90) {
+    for (int x = 10; x < 1200; x += 130) {
+      cv::rectangle(texture, cv::Rect(x, y, 100, 60), cv::Scalar(190), cv::FILLED);
+    }
+  }
+  // Texture pixel (u, v) is the world point (s (u - 600), s (v - 600), 3).
+  const double s = 0.006;
+  Eigen::Matrix3d plane;
+  plane << s, 0.0, -600.0 * s, 0.0, s, -600.0 * s, 0.0, 0.0, 3.0;
+  Eigen::Matrix3d k;
+  k << camera.fx(), 0.0, camera.cx(), 0.0, camera.fy(), camera.cy(), 0.0, 0.0, 1.0;
+  const Eigen::Matrix3d h = k * world_from_cam.matrix().transpose() * plane;
+  cv::Mat h_cv(3, 3, CV_64F);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) h_cv.at<double>(r, c) = h(r, c);
+  }
+  cv::Mat image;
+  cv::warpPerspective(texture, image, h_cv, cv::Size(camera.width(), camera.height()),
+                      cv::INTER_AREA, cv::BORDER_CONSTANT, cv::Scalar(60));
+  return image;
+}
+
+TEST(Manhattan, EdgesAtFullSizeMeasureTheRotationBetterThanAtHalfSize) {
+  // The engine's default (docs/egomotion.md, "Edges at full size"): over
+  // eight views of a tiled wall, the frames from edges detected at full
+  // size are nearer the truth than those from edges at half size.
+  const PinholeCamera camera(640, 480, 500.0, 500.0, 319.5, 239.5);
+  double error_deg[2] = {0.0, 0.0};
+  for (int view = 0; view < 8; ++view) {
+    const SO3d world_from_cam = SO3d::Exp(
+        Eigen::Vector3d(0.12 * std::sin(view), 0.2 * std::cos(1.3 * view), 0.05 * view - 0.2));
+    const cv::Mat image = TiledWall(camera, world_from_cam);
+    for (int i = 0; i < 2; ++i) {
+      ManhattanOptions options;  // The defaults, then half size.
+      if (i == 1) options.detect_scale = 0.5;
+      const std::vector<LineObservation> lines = DetectLines(image, camera, options);
+      const std::optional<ManhattanFit> fit = FitManhattanFrame(lines, options, 3);
+      ASSERT_TRUE(fit.has_value()) << "view " << view << ", scale " << options.detect_scale;
+      const SO3d world_from_manhattan;
+      const SO3d aligned =
+          NearestManhattanSymmetry(fit->cam_from_manhattan, world_from_cam, world_from_manhattan);
+      const double e = AngleDeg(world_from_cam * aligned, world_from_manhattan);
+      error_deg[i] += e / 8.0;
+    }
+  }
+  // Measured: 0.05 deg at full size, 0.13 at half size.
+  EXPECT_LT(error_deg[0], 0.08);
+  EXPECT_LT(error_deg[0], 0.6 * error_deg[1]);
+}
+
 // A tracker in a world that is the Manhattan frame turned by some yaw, and
 // what a camera sees of it.
 struct TrackerWorld {
