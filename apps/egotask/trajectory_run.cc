@@ -112,8 +112,10 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
   app.add_option("--keyframe-interval", options->engine.keyframe_interval,
                  "Frames between keyframes at most")
       ->capture_default_str();
-  app.add_option("--threads", options->threads,
-                 "1: everything in one thread; 2: depth mapping in a worker thread (same result)")
+  app.add_option(
+         "--threads", options->threads,
+         "1: everything in one thread; 2: depth mapping in a worker thread, its rows shared with a "
+         "second one while the tracker waits (same result)")
       ->check(CLI::Range(1, 2))
       ->capture_default_str();
   app.add_option("--motion-prior", options->engine.motion_prior_weight,
@@ -158,6 +160,9 @@ StatusOr<TrajectoryRun> ComputeTrajectory(const std::string& input,
   FrameSourceOptions source_options = options.source;
   EgomotionOptions engine_options = options.engine;
   engine_options.threaded_mapping = options.threads > 1;
+  // The second thread also takes rows of the depth update while the tracker
+  // waits for it.
+  engine_options.mapper.num_threads = options.threads;
   // Decode at no more than twice the working width: the undistortion
   // averages nothing finer, and large frames cost decode time.
   source_options.max_width = 2 * engine_options.undistort.working_width;

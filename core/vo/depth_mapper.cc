@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cassert>
 #include <chrono>
 #include <cmath>
@@ -24,27 +25,33 @@ constexpr int kMaxSearchSamples = 240;
 constexpr float kMinProjectedZ = 1e-3f;
 constexpr float kDivisionEpsilon = 1e-10f;
 
-// Runs fn(y_begin, y_end, stripe) over fixed row stripes of [y_begin, y_end),
-// one thread a stripe. Callers make each stripe write only its own rows and
-// read only data no stripe writes, so the result does not depend on
-// num_threads.
+// Runs fn(y_begin, y_end, worker) over [y_begin, y_end) in chunks of rows
+// handed out on demand to num_threads threads (the caller's among them), so
+// a thread that gets less of the CPU, as beside the tracker, takes fewer.
+// Callers make each call write only its own rows and read only data no call
+// writes, so the result does not depend on num_threads or on which worker
+// ran which rows; `worker` (below num_threads) indexes per-thread counters.
 template <typename Fn>
 void ForEachRowStripe(int num_threads, int y_begin, int y_end, Fn&& fn) {
   const int rows = y_end - y_begin;
   if (rows <= 0) return;
-  const int stripes = std::clamp(num_threads, 1, rows);
-  if (stripes == 1) {
+  constexpr int kChunkRows = 8;
+  const int workers = std::clamp(num_threads, 1, (rows + kChunkRows - 1) / kChunkRows);
+  if (workers == 1) {
     fn(y_begin, y_end, 0);
     return;
   }
+  std::atomic<int> next{y_begin};
+  auto work = [&fn, &next, y_end](int worker) {
+    for (int begin = next.fetch_add(kChunkRows); begin < y_end;
+         begin = next.fetch_add(kChunkRows)) {
+      fn(begin, std::min(begin + kChunkRows, y_end), worker);
+    }
+  };
   std::vector<std::thread> threads;
-  threads.reserve(static_cast<size_t>(stripes - 1));
-  for (int s = 1; s < stripes; ++s) {
-    threads.emplace_back([&fn, s, stripes, rows, y_begin] {
-      fn(y_begin + rows * s / stripes, y_begin + rows * (s + 1) / stripes, s);
-    });
-  }
-  fn(y_begin, y_begin + rows / stripes, 0);
+  threads.reserve(static_cast<size_t>(workers - 1));
+  for (int w = 1; w < workers; ++w) threads.emplace_back(work, w);
+  work(0);
   for (std::thread& thread : threads) thread.join();
 }
 
@@ -853,10 +860,10 @@ UpdateStats DepthMapper::Update(Keyframe* keyframe, const ImagePyramid& frame,
   context.reference_inverse_depth = static_cast<float>(reference_inverse_depth);
 
   const float min_grad_sq = options_.min_gradient * options_.min_gradient;
-  std::vector<UpdateStats> stripe_stats(static_cast<size_t>(std::max(1, options_.num_threads)));
+  std::vector<UpdateStats> worker_stats(static_cast<size_t>(std::max(1, options_.num_threads)));
   ForEachRowStripe(options_.num_threads, kBorder, height - kBorder,
-                   [&](int y_begin, int y_end, int stripe) {
-                     UpdateStats& local = stripe_stats[static_cast<size_t>(stripe)];
+                   [&](int y_begin, int y_end, int worker) {
+                     UpdateStats& local = worker_stats[static_cast<size_t>(worker)];
                      for (int y = y_begin; y < y_end; ++y) {
                        const float* grad_x = keyframe_level.grad_x.ptr<float>(y);
                        const float* grad_y = keyframe_level.grad_y.ptr<float>(y);
@@ -872,7 +879,7 @@ UpdateStats DepthMapper::Update(Keyframe* keyframe, const ImagePyramid& frame,
                        }
                      }
                    });
-  for (const UpdateStats& local : stripe_stats) {
+  for (const UpdateStats& local : worker_stats) {
     stats.observed += local.observed;
     stats.created += local.created;
     stats.updated += local.updated;

@@ -165,8 +165,8 @@ struct DepthMapperOptions {
   float propagation_relative_sigma = 0.02f;      // Prediction noise, relative to d' [1].
   float propagation_max_intensity_diff = 40.0f;  // Allowed intensity change [grey levels] ...
   float propagation_diff_per_gradient = 0.5f;    // ... plus this times |grad I| at the target.
-  // Row stripes are processed by this many threads; the result does not
-  // depend on it (each pixel is written by one stripe from read-only input).
+  // Chunks of rows are processed by this many threads; the result does not
+  // depend on it (each pixel is written by one chunk from read-only input).
   int num_threads = 1;
 
   bool Check(std::string* why) const;
