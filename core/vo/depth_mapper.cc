@@ -4,13 +4,13 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <thread>
+
+#include "core/base/parallel.h"
 
 namespace ego {
 namespace {
@@ -24,36 +24,6 @@ constexpr int kMaxSearchSamples = 240;
 // the homogeneous pixel, i.e. z times the inverse depth].
 constexpr float kMinProjectedZ = 1e-3f;
 constexpr float kDivisionEpsilon = 1e-10f;
-
-// Runs fn(y_begin, y_end, worker) over [y_begin, y_end) in chunks of rows
-// handed out on demand to num_threads threads (the caller's among them), so
-// a thread that gets less of the CPU, as beside the tracker, takes fewer.
-// Callers make each call write only its own rows and read only data no call
-// writes, so the result does not depend on num_threads or on which worker
-// ran which rows; `worker` (below num_threads) indexes per-thread counters.
-template <typename Fn>
-void ForEachRowStripe(int num_threads, int y_begin, int y_end, Fn&& fn) {
-  const int rows = y_end - y_begin;
-  if (rows <= 0) return;
-  constexpr int kChunkRows = 8;
-  const int workers = std::clamp(num_threads, 1, (rows + kChunkRows - 1) / kChunkRows);
-  if (workers == 1) {
-    fn(y_begin, y_end, 0);
-    return;
-  }
-  std::atomic<int> next{y_begin};
-  auto work = [&fn, &next, y_end](int worker) {
-    for (int begin = next.fetch_add(kChunkRows); begin < y_end;
-         begin = next.fetch_add(kChunkRows)) {
-      fn(begin, std::min(begin + kChunkRows, y_end), worker);
-    }
-  };
-  std::vector<std::thread> threads;
-  threads.reserve(static_cast<size_t>(workers - 1));
-  for (int w = 1; w < workers; ++w) threads.emplace_back(work, w);
-  work(0);
-  for (std::thread& thread : threads) thread.join();
-}
 
 // splitmix64: a fixed, portable generator, so the random bootstrap is the
 // same on every platform (std::uniform_real_distribution is not).
@@ -467,41 +437,40 @@ void FillHoles(const DepthMapperOptions& options, const ImageLevel& level, Depth
     }
   }
   const float min_grad_sq = options.min_gradient * options.min_gradient;
-  ForEachRowStripe(
-      options.num_threads, kBorder, height - kBorder, [&](int y_begin, int y_end, int) {
-        for (int y = y_begin; y < y_end; ++y) {
-          const float* grad_sq = level.grad_sq.ptr<float>(y);
-          const int y0 = std::max(0, y - r);
-          const int y1 = std::min(height - 1, y + r);
-          for (int x = kBorder; x < width - kBorder; ++x) {
-            const SnapshotPixel& here = snapshot[static_cast<size_t>(y) * width + x];
-            if (here.valid || grad_sq[x] < min_grad_sq) continue;
-            const int x0 = std::max(0, x - r);
-            const int x1 = std::min(width - 1, x + r);
-            const int validity_sum = integral[static_cast<size_t>(y1 + 1) * stride + x1 + 1] -
-                                     integral[static_cast<size_t>(y0) * stride + x1 + 1] -
-                                     integral[static_cast<size_t>(y1 + 1) * stride + x0] +
-                                     integral[static_cast<size_t>(y0) * stride + x0];
-            const bool allowed = here.blacklist >= options.blacklist_threshold
-                                     ? validity_sum > options.fill_validity_sum
-                                     : validity_sum > options.unblacklist_validity_sum;
-            if (!allowed) continue;
-            float sum_inverse_depth = 0.0f;
-            float sum_information = 0.0f;
-            for (int yy = y0; yy <= y1; ++yy) {
-              for (int xx = x0; xx <= x1; ++xx) {
-                const SnapshotPixel& p = snapshot[static_cast<size_t>(yy) * width + xx];
-                if (!p.valid) continue;
-                sum_inverse_depth += p.inverse_depth / p.variance;
-                sum_information += 1.0f / p.variance;
-              }
-            }
-            if (!(sum_information > 0.0f)) continue;
-            const float inverse_depth = std::max(0.0f, sum_inverse_depth / sum_information);
-            SetHypothesis(inverse_depth, options.random_variance, 0, &map->at(x, y));
+  ForEachRowChunk(options.num_threads, kBorder, height - kBorder, [&](int y_begin, int y_end, int) {
+    for (int y = y_begin; y < y_end; ++y) {
+      const float* grad_sq = level.grad_sq.ptr<float>(y);
+      const int y0 = std::max(0, y - r);
+      const int y1 = std::min(height - 1, y + r);
+      for (int x = kBorder; x < width - kBorder; ++x) {
+        const SnapshotPixel& here = snapshot[static_cast<size_t>(y) * width + x];
+        if (here.valid || grad_sq[x] < min_grad_sq) continue;
+        const int x0 = std::max(0, x - r);
+        const int x1 = std::min(width - 1, x + r);
+        const int validity_sum = integral[static_cast<size_t>(y1 + 1) * stride + x1 + 1] -
+                                 integral[static_cast<size_t>(y0) * stride + x1 + 1] -
+                                 integral[static_cast<size_t>(y1 + 1) * stride + x0] +
+                                 integral[static_cast<size_t>(y0) * stride + x0];
+        const bool allowed = here.blacklist >= options.blacklist_threshold
+                                 ? validity_sum > options.fill_validity_sum
+                                 : validity_sum > options.unblacklist_validity_sum;
+        if (!allowed) continue;
+        float sum_inverse_depth = 0.0f;
+        float sum_information = 0.0f;
+        for (int yy = y0; yy <= y1; ++yy) {
+          for (int xx = x0; xx <= x1; ++xx) {
+            const SnapshotPixel& p = snapshot[static_cast<size_t>(yy) * width + xx];
+            if (!p.valid) continue;
+            sum_inverse_depth += p.inverse_depth / p.variance;
+            sum_information += 1.0f / p.variance;
           }
         }
-      });
+        if (!(sum_information > 0.0f)) continue;
+        const float inverse_depth = std::max(0.0f, sum_inverse_depth / sum_information);
+        SetHypothesis(inverse_depth, options.random_variance, 0, &map->at(x, y));
+      }
+    }
+  });
 }
 
 // Structure-of-arrays copy of a map for Smooth, padded by kBorder invalid
@@ -603,7 +572,7 @@ void SmoothRows(const DepthMapperOptions& options, bool remove_occlusions,
 
 void Smooth(const DepthMapperOptions& options, bool remove_occlusions, DepthMap* map) {
   const PaddedSnapshot snapshot(*map);
-  ForEachRowStripe(options.num_threads, 0, map->height(), [&](int y_begin, int y_end, int) {
+  ForEachRowChunk(options.num_threads, 0, map->height(), [&](int y_begin, int y_end, int) {
     switch (options.regularize_radius) {
       case 1:
         SmoothRows<1>(options, remove_occlusions, snapshot, y_begin, y_end, map);
@@ -861,24 +830,24 @@ UpdateStats DepthMapper::Update(Keyframe* keyframe, const ImagePyramid& frame,
 
   const float min_grad_sq = options_.min_gradient * options_.min_gradient;
   std::vector<UpdateStats> worker_stats(static_cast<size_t>(std::max(1, options_.num_threads)));
-  ForEachRowStripe(options_.num_threads, kBorder, height - kBorder,
-                   [&](int y_begin, int y_end, int worker) {
-                     UpdateStats& local = worker_stats[static_cast<size_t>(worker)];
-                     for (int y = y_begin; y < y_end; ++y) {
-                       const float* grad_x = keyframe_level.grad_x.ptr<float>(y);
-                       const float* grad_y = keyframe_level.grad_y.ptr<float>(y);
-                       const float* grad_sq = keyframe_level.grad_sq.ptr<float>(y);
-                       DepthHypothesis* row = &map.at(0, y);
-                       for (int x = kBorder; x < width - kBorder; ++x) {
-                         if (grad_sq[x] < min_grad_sq) {
-                           row[x].valid = false;
-                           continue;
-                         }
-                         ObservePixel(context, options_, x, y, grad_x[x], grad_y[x], grad_sq[x],
-                                      &row[x], &local);
-                       }
-                     }
-                   });
+  ForEachRowChunk(options_.num_threads, kBorder, height - kBorder,
+                  [&](int y_begin, int y_end, int worker) {
+                    UpdateStats& local = worker_stats[static_cast<size_t>(worker)];
+                    for (int y = y_begin; y < y_end; ++y) {
+                      const float* grad_x = keyframe_level.grad_x.ptr<float>(y);
+                      const float* grad_y = keyframe_level.grad_y.ptr<float>(y);
+                      const float* grad_sq = keyframe_level.grad_sq.ptr<float>(y);
+                      DepthHypothesis* row = &map.at(0, y);
+                      for (int x = kBorder; x < width - kBorder; ++x) {
+                        if (grad_sq[x] < min_grad_sq) {
+                          row[x].valid = false;
+                          continue;
+                        }
+                        ObservePixel(context, options_, x, y, grad_x[x], grad_y[x], grad_sq[x],
+                                     &row[x], &local);
+                      }
+                    }
+                  });
   for (const UpdateStats& local : worker_stats) {
     stats.observed += local.observed;
     stats.created += local.created;
