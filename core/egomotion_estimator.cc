@@ -233,6 +233,13 @@ class EgomotionEstimator::Impl {
   const PinholeCamera& working_camera() const { return undistorter_.working_camera(); }
 
  private:
+  // The Manhattan frame of a new keyframe's straight edges
+  // (EgomotionOptions::manhattan), if they give one, and the seconds it took.
+  struct TimedEdges {
+    std::optional<ManhattanFit> fit;
+    double seconds = 0.0;
+  };
+
   std::shared_ptr<const ImagePyramid> MakePyramid(const cv::Mat& working) {
     const Clock::time_point start = Clock::now();
     ImagePyramidOptions pyramid_options;
@@ -257,6 +264,9 @@ class EgomotionEstimator::Impl {
       pending_future_ = std::async(std::launch::async, [this, keyframe] {
         const Clock::time_point start = Clock::now();
         mapper_.Update(keyframe, *pending_pyramid_, pending_frame_from_keyframe_);
+        // The tracker's points of the refined depth, built here too: the
+        // main thread then only swaps them in.
+        tracker_.BuildPoints(*keyframe, &worker_scratch_, &worker_points_);
         return SecondsSince(start);
       });
     }
@@ -268,14 +278,15 @@ class EgomotionEstimator::Impl {
     if (pending_future_.valid()) {
       summary_.time_s["map"] += pending_future_.get();
       summary_.time_s["map_wait"] += SecondsSince(start);
+      tracker_.SwapKeyframePoints(&worker_points_);
     } else {
       mapper_.Update(active_.keyframe.get(), *pending_pyramid_, pending_frame_from_keyframe_);
       summary_.time_s["map"] += SecondsSince(start);
+      const Clock::time_point set_start = Clock::now();
+      tracker_.SetKeyframe(*active_.keyframe);
+      summary_.time_s["track"] += SecondsSince(set_start);
     }
     pending_pyramid_.reset();
-    const Clock::time_point set_start = Clock::now();
-    tracker_.SetKeyframe(*active_.keyframe);
-    summary_.time_s["track"] += SecondsSince(set_start);
   }
 
   // --- Start ---------------------------------------------------------------
@@ -707,8 +718,11 @@ class EgomotionEstimator::Impl {
     const double distance = frame_from_keyframe.translation().norm();
     if (frames_since_keyframe_ >= options_.keyframe_interval ||
         distance > options_.keyframe_distance || result.point_usage < options_.keyframe_min_usage) {
+      // The new keyframe's edges are fitted beside the depth update the
+      // switch waits for.
+      std::future<TimedEdges> edges = StartFitEdges(working, next_keyframe_id_);
       CompletePendingUpdate();
-      SwitchKeyframe(pyramid, working, timestamp_s, index, frame_from_keyframe);
+      SwitchKeyframe(pyramid, working, timestamp_s, index, frame_from_keyframe, &edges);
       // The frame is the new keyframe: its pose is the keyframe's, which the
       // rotation check may have corrected.
       estimate.world_from_cam = ComposePose(active_.world_from_keyframe, SE3d());
@@ -830,7 +844,8 @@ class EgomotionEstimator::Impl {
   }
 
   void SwitchKeyframe(const std::shared_ptr<const ImagePyramid>& pyramid, const cv::Mat& working,
-                      double timestamp_s, int64_t index, const SE3d& frame_from_keyframe) {
+                      double timestamp_s, int64_t index, const SE3d& frame_from_keyframe,
+                      std::future<TimedEdges>* edges_future) {
     const Clock::time_point start = Clock::now();
     auto keyframe = std::make_unique<Keyframe>();
     keyframe->id = next_keyframe_id_++;
@@ -845,7 +860,8 @@ class EgomotionEstimator::Impl {
     children_.emplace(active_.keyframe->id,
                       ChildKeyframe{active_.keyframe->frame_index, keyframe->id, index,
                                     frame_from_keyframe.rotation()});
-    const std::optional<ManhattanFit> edges = FitEdges(working, keyframe->id);
+    assert(keyframe->id == next_keyframe_id_ - 1);
+    const std::optional<ManhattanFit> edges = FinishFitEdges(edges_future);
     CheckKeyframeRotation(working, keyframe->id, index, edges, &world_from_new);
     const FloorCorrection floor = CorrectionFromFloor();
     world_from_new.set_scale(world_from_new.scale() * floor.scale);
@@ -1005,18 +1021,30 @@ class EgomotionEstimator::Impl {
     }
   }
 
-  // The Manhattan frame of a new keyframe's straight edges
-  // (EgomotionOptions::manhattan), if they give one.
-  std::optional<ManhattanFit> FitEdges(const cv::Mat& working, int id) {
-    if (!options_.manhattan) return std::nullopt;
-    const Clock::time_point start = Clock::now();
-    const std::vector<LineObservation> lines =
-        DetectLines(working, working_camera(), options_.manhattan_lines);
-    std::optional<ManhattanFit> fit = FitManhattanFrame(lines, options_.manhattan_lines,
-                                                        options_.seed + static_cast<uint64_t>(id));
-    if (fit) ++summary_.manhattan_frames;
-    summary_.time_s["manhattan"] += SecondsSince(start);
-    return fit;
+  // Starts the fit of keyframe `id`'s edges (TimedEdges) to its working
+  // image: on another thread with threaded_mapping, else when FinishFitEdges
+  // asks for it. The fit reads only the image and the options.
+  std::future<TimedEdges> StartFitEdges(const cv::Mat& working, int id) const {
+    const std::launch policy =
+        options_.threaded_mapping ? std::launch::async : std::launch::deferred;
+    return std::async(policy, [this, working, id] {
+      TimedEdges edges;
+      if (!options_.manhattan) return edges;
+      const Clock::time_point start = Clock::now();
+      const std::vector<LineObservation> lines =
+          DetectLines(working, working_camera(), options_.manhattan_lines);
+      edges.fit = FitManhattanFrame(lines, options_.manhattan_lines,
+                                    options_.seed + static_cast<uint64_t>(id));
+      edges.seconds = SecondsSince(start);
+      return edges;
+    });
+  }
+
+  std::optional<ManhattanFit> FinishFitEdges(std::future<TimedEdges>* future) {
+    TimedEdges edges = future->get();
+    if (edges.fit) ++summary_.manhattan_frames;
+    summary_.time_s["manhattan"] += edges.seconds;
+    return std::move(edges.fit);
   }
 
   // The rotation correction of a new keyframe from its edges' Manhattan
@@ -1468,6 +1496,9 @@ class EgomotionEstimator::Impl {
   std::shared_ptr<const ImagePyramid> pending_pyramid_;
   SE3d pending_frame_from_keyframe_;
   std::future<double> pending_future_;
+  // The worker's tracker points of the refined depth and their working memory.
+  DirectTracker::KeyframePoints worker_points_;
+  DirectTracker::PointScratch worker_scratch_;
   std::vector<FrameEstimate> estimates_;
   EgomotionSummary summary_;
 };

@@ -350,16 +350,18 @@ DirectTracker::DirectTracker(const TrackerOptions& options) : options_(options) 
 }
 
 int DirectTracker::NumPoints(int level) const {
-  if (level < 0 || level >= static_cast<int>(points_.size())) return 0;
-  return static_cast<int>(points_[static_cast<size_t>(level)].size());
+  if (level < 0 || level >= static_cast<int>(cached_.levels.size())) return 0;
+  return static_cast<int>(cached_.levels[static_cast<size_t>(level)].size());
 }
 
-void DirectTracker::SetKeyframe(const Keyframe& keyframe) {
-  keyframe_id_ = keyframe.id;
+void DirectTracker::BuildPoints(const Keyframe& keyframe, PointScratch* scratch,
+                                KeyframePoints* out) const {
+  assert(scratch != nullptr && out != nullptr);
+  out->keyframe_id = keyframe.id;
   const int num_levels =
       keyframe.pyramid ? std::min(keyframe.pyramid->num_levels(), options_.coarsest_level + 1) : 0;
-  points_.resize(static_cast<size_t>(std::max(num_levels, 0)));
-  for (LevelPoints& points : points_) {
+  out->levels.resize(static_cast<size_t>(std::max(num_levels, 0)));
+  for (LevelPoints& points : out->levels) {
     points.x.clear();
     points.y.clear();
     points.z.clear();
@@ -371,14 +373,14 @@ void DirectTracker::SetKeyframe(const Keyframe& keyframe) {
   const ImagePyramid& pyramid = *keyframe.pyramid;
   assert(keyframe.depth.width() == pyramid.level(0).intensity.cols &&
          keyframe.depth.height() == pyramid.level(0).intensity.rows);
-  grid_inverse_depth_.resize(static_cast<size_t>(num_levels));
-  grid_variance_.resize(static_cast<size_t>(num_levels));
+  scratch->inverse_depth.resize(static_cast<size_t>(num_levels));
+  scratch->variance.resize(static_cast<size_t>(num_levels));
 
   // Level 0 grid from the depth map; 0 marks an empty cell.
   {
     const std::vector<DepthHypothesis>& pixels = keyframe.depth.pixels();
-    std::vector<float>& grid_d = grid_inverse_depth_[0];
-    std::vector<float>& grid_v = grid_variance_[0];
+    std::vector<float>& grid_d = scratch->inverse_depth[0];
+    std::vector<float>& grid_v = scratch->variance[0];
     grid_d.assign(pixels.size(), 0.0f);
     grid_v.assign(pixels.size(), 0.0f);
     for (size_t i = 0; i < pixels.size(); ++i) {
@@ -399,10 +401,10 @@ void DirectTracker::SetKeyframe(const Keyframe& keyframe) {
     const cv::Mat& coarse_image = pyramid.level(l).intensity;
     const int fine_w = fine_image.cols, fine_h = fine_image.rows;
     const int w = coarse_image.cols, h = coarse_image.rows;
-    const std::vector<float>& fine_d = grid_inverse_depth_[static_cast<size_t>(l - 1)];
-    const std::vector<float>& fine_v = grid_variance_[static_cast<size_t>(l - 1)];
-    std::vector<float>& grid_d = grid_inverse_depth_[static_cast<size_t>(l)];
-    std::vector<float>& grid_v = grid_variance_[static_cast<size_t>(l)];
+    const std::vector<float>& fine_d = scratch->inverse_depth[static_cast<size_t>(l - 1)];
+    const std::vector<float>& fine_v = scratch->variance[static_cast<size_t>(l - 1)];
+    std::vector<float>& grid_d = scratch->inverse_depth[static_cast<size_t>(l)];
+    std::vector<float>& grid_v = scratch->variance[static_cast<size_t>(l)];
     grid_d.assign(static_cast<size_t>(w) * h, 0.0f);
     grid_v.assign(static_cast<size_t>(w) * h, 0.0f);
     for (int y = 0; y < h; ++y) {
@@ -436,8 +438,8 @@ void DirectTracker::SetKeyframe(const Keyframe& keyframe) {
   const float min_grad_sq = static_cast<float>(options_.min_gradient * options_.min_gradient);
   for (int l = 0; l < num_levels; ++l) {
     const ImageLevel& level = pyramid.level(l);
-    const std::vector<float>& grid_d = grid_inverse_depth_[static_cast<size_t>(l)];
-    const std::vector<float>& grid_v = grid_variance_[static_cast<size_t>(l)];
+    const std::vector<float>& grid_d = scratch->inverse_depth[static_cast<size_t>(l)];
+    const std::vector<float>& grid_v = scratch->variance[static_cast<size_t>(l)];
     const int w = level.intensity.cols, h = level.intensity.rows;
     int candidates = 0;
     for (int y = 1; y + 1 < h; ++y) {
@@ -452,7 +454,7 @@ void DirectTracker::SetKeyframe(const Keyframe& keyframe) {
                                   ? static_cast<double>(options_.max_points_per_level) / candidates
                                   : 1.0;
     const uint64_t hash_limit = static_cast<uint64_t>(keep_ratio * 4294967296.0);
-    LevelPoints& points = points_[static_cast<size_t>(l)];
+    LevelPoints& points = out->levels[static_cast<size_t>(l)];
     const size_t expected =
         static_cast<size_t>(std::min(candidates, options_.max_points_per_level));
     for (std::vector<float>* array : {&points.x, &points.y, &points.z, &points.inverse_depth,
@@ -484,6 +486,15 @@ void DirectTracker::SetKeyframe(const Keyframe& keyframe) {
   }
 }
 
+void DirectTracker::SetKeyframe(const Keyframe& keyframe) {
+  BuildPoints(keyframe, &scratch_, &cached_);
+}
+
+void DirectTracker::SwapKeyframePoints(KeyframePoints* points) {
+  assert(points != nullptr);
+  std::swap(cached_, *points);
+}
+
 Eigen::Vector3d CenterPriorResidual(const CenterPrior& prior, const SE3d& frame_from_keyframe,
                                     Eigen::Matrix<double, 3, 6>* d_residual_d_xi) {
   const Eigen::Matrix3d keyframe_from_frame_rotation =
@@ -512,11 +523,11 @@ TrackingResult DirectTracker::Track(const Keyframe& keyframe, const ImagePyramid
     return result;
   };
   if (!keyframe.pyramid) return fail("keyframe has no image");
-  if (keyframe.id != keyframe_id_ || points_.empty()) SetKeyframe(keyframe);
+  if (keyframe.id != cached_.keyframe_id || cached_.levels.empty()) SetKeyframe(keyframe);
   assert(frame.level(0).intensity.size() == keyframe.pyramid->level(0).intensity.size());
 
-  const int coarsest = std::min(
-      {options_.coarsest_level, frame.num_levels() - 1, static_cast<int>(points_.size()) - 1});
+  const int coarsest = std::min({options_.coarsest_level, frame.num_levels() - 1,
+                                 static_cast<int>(cached_.levels.size()) - 1});
   const int num_params = options_.estimate_affine_brightness ? 8 : 6;
   SE3d frame_from_keyframe = frame_from_keyframe_guess;
   AffineBrightness brightness = brightness_guess;
@@ -525,7 +536,7 @@ TrackingResult DirectTracker::Track(const Keyframe& keyframe, const ImagePyramid
   bool any_level = false;
 
   for (int l = coarsest; l >= options_.finest_level; --l) {
-    const LevelPoints& points = points_[static_cast<size_t>(l)];
+    const LevelPoints& points = cached_.levels[static_cast<size_t>(l)];
     if (static_cast<int>(points.size()) < options_.min_points_per_level) continue;
     const auto level_start = std::chrono::steady_clock::now();
     Interleave(frame.level(l), &frame_samples_);
@@ -667,11 +678,12 @@ TrackingResult DirectTracker::RefineTranslation(const Keyframe& keyframe, const 
     return result;
   };
   if (!keyframe.pyramid) return fail("keyframe has no image");
-  if (keyframe.id != keyframe_id_ || points_.empty()) SetKeyframe(keyframe);
-  if (level < 0 || level >= frame.num_levels() || level >= static_cast<int>(points_.size())) {
+  if (keyframe.id != cached_.keyframe_id || cached_.levels.empty()) SetKeyframe(keyframe);
+  if (level < 0 || level >= frame.num_levels() ||
+      level >= static_cast<int>(cached_.levels.size())) {
     return fail("no pyramid level " + std::to_string(level));
   }
-  const LevelPoints& points = points_[static_cast<size_t>(level)];
+  const LevelPoints& points = cached_.levels[static_cast<size_t>(level)];
   const int num_params = options_.estimate_affine_brightness ? 8 : 6;
   Interleave(frame.level(level), &frame_samples_);
   const LevelContext context = MakeLevelContext(points, frame.level(level), frame_samples_.data(),

@@ -195,10 +195,37 @@ class DirectTracker {
   // The options must pass Check (asserted).
   explicit DirectTracker(const TrackerOptions& options);
 
+  // Keyframe points at one level, structure of arrays for the inner loop.
+  struct LevelPoints {
+    std::vector<float> x, y, z;        // point_in_keyframe.
+    std::vector<float> inverse_depth;  // d_i.
+    std::vector<float> variance;       // V_i of d_i.
+    std::vector<float> intensity;      // I_kf(x_i).
+    size_t size() const { return x.size(); }
+  };
+  // A keyframe's point sets, indexed by level.
+  struct KeyframePoints {
+    int keyframe_id = -1;
+    std::vector<LevelPoints> levels;
+  };
+  // Per-level grids of combined inverse depth and variance: BuildPoints'
+  // working memory, kept between calls.
+  struct PointScratch {
+    std::vector<std::vector<float>> inverse_depth;
+    std::vector<std::vector<float>> variance;
+  };
+
   // Builds the per-level point sets from the keyframe's depth map. Track
   // calls it itself when the keyframe id differs from the cached one; an
   // update of the same keyframe's depth needs an explicit call.
   void SetKeyframe(const Keyframe& keyframe);
+
+  // SetKeyframe in two halves: BuildPoints reads only the options, so it may
+  // run on another thread beside Track (the depth mapper's, after its
+  // update); SwapKeyframePoints then installs the points and hands back the
+  // previous ones, whose memory the next BuildPoints reuses.
+  void BuildPoints(const Keyframe& keyframe, PointScratch* scratch, KeyframePoints* out) const;
+  void SwapKeyframePoints(KeyframePoints* points);
 
   // The pose of `frame` relative to `keyframe`, starting from the guesses.
   // `frame` must have the keyframe pyramid's size. Never throws; a failure
@@ -230,22 +257,10 @@ class DirectTracker {
   // Points per level of the cached keyframe (after subsampling).
   int NumPoints(int level) const;
 
-  // Keyframe points at one level, structure of arrays for the inner loop.
-  struct LevelPoints {
-    std::vector<float> x, y, z;        // point_in_keyframe.
-    std::vector<float> inverse_depth;  // d_i.
-    std::vector<float> variance;       // V_i of d_i.
-    std::vector<float> intensity;      // I_kf(x_i).
-    size_t size() const { return x.size(); }
-  };
-
  private:
   TrackerOptions options_;
-  int keyframe_id_ = -1;
-  std::vector<LevelPoints> points_;  // Indexed by level.
-  // Per-level grids of combined inverse depth and variance, kept to reuse their memory.
-  std::vector<std::vector<float>> grid_inverse_depth_;
-  std::vector<std::vector<float>> grid_variance_;
+  KeyframePoints cached_;
+  PointScratch scratch_;
   // The frame level being tracked, intensity and gradients interleaved.
   std::vector<float> frame_samples_;
 };

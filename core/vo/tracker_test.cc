@@ -542,6 +542,38 @@ TEST_F(TrackerTest, CachesPointsPerKeyframeAndSubsamples) {
   EXPECT_FALSE(tracker.Track(keyframe, frame, SE3d()).ok);
 }
 
+// The depth mapper's thread builds the points (BuildPoints) and the tracker
+// swaps them in: the same points as SetKeyframe's, so tracking gives exactly
+// the same pose.
+TEST_F(TrackerTest, PointsBuiltElsewhereTrackExactlyAsSetKeyframe) {
+  const Keyframe keyframe = MakeKeyframe(*keyframe_render_, 6.0, 4);
+  const Keyframe other = MakeKeyframe(*keyframe_render_, 11.0, 7);
+  TrackerOptions options;
+  options.max_points_per_level = 3000;  // Subsampled at the finer levels.
+  DirectTracker reference(options);
+  reference.SetKeyframe(keyframe);
+  DirectTracker tracker(options);
+  DirectTracker::PointScratch scratch;
+  DirectTracker::KeyframePoints points;
+  // Another keyframe first, into the same memory: nothing of it may stay.
+  tracker.BuildPoints(other, &scratch, &points);
+  tracker.BuildPoints(keyframe, &scratch, &points);
+  EXPECT_EQ(points.keyframe_id, keyframe.id);
+  tracker.SwapKeyframePoints(&points);
+  EXPECT_TRUE(points.levels.empty()) << "the tracker's previous (empty) points come back";
+  for (int l = 0; l <= 4; ++l) EXPECT_EQ(tracker.NumPoints(l), reference.NumPoints(l)) << l;
+  const SE3d world_from_frame = Motion({0.02, -0.01, 0.03}, {0.2, 1.0, 0.1}, 2.0);
+  const Render frame_render = RenderBox(*texture_, world_from_frame);
+  const ImagePyramid frame(frame_render.intensity, TestCamera());
+  const TrackingResult a = reference.Track(keyframe, frame, SE3d());
+  const TrackingResult b = tracker.Track(keyframe, frame, SE3d());
+  ASSERT_TRUE(a.ok) << a.BriefReport();
+  EXPECT_EQ(a.residual_rms, b.residual_rms);
+  EXPECT_EQ(a.frame_from_keyframe.translation(), b.frame_from_keyframe.translation());
+  EXPECT_EQ(a.frame_from_keyframe.rotation().quaternion().coeffs(),
+            b.frame_from_keyframe.rotation().quaternion().coeffs());
+}
+
 // The loop window keeps keyframes' maps compacted (CompactDepthMap): the
 // mapper's bookkeeping goes, invalid pixels go, and tracking against the
 // expanded map must give exactly what tracking against the full one gives.
