@@ -13,6 +13,10 @@
 # change between the two was meant to change only the speed).
 # Prints a markdown table; fps is frames over the median wall time.
 set -euo pipefail
+case "${1:-}" in
+  -h | --help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;;
+  ?*) echo "threads.sh: no arguments (RUNS, FRAMES, SEEDS, SCENARIOS, BASELINE and WORK come from the environment)" >&2; exit 2 ;;
+esac
 cd "$(dirname "$0")/../.."
 BIN=${EGOTASK_BUILD_DIR:-build}/bin/egotask
 [ -x "$BIN" ] || { echo "threads.sh: build first (scripts/build.sh)" >&2; exit 1; }
