@@ -924,31 +924,34 @@ class EgomotionEstimator::Impl {
   }
 
   // A keyframe kept for loops back to it: its final depth map compacted to
-  // the valid pixels (a fifth of the full map's memory), the pyramid shared.
+  // the valid pixels (a fifth of the full map's memory) and its image at 8
+  // bits, whose pyramid (four float images over five levels, 20 times the
+  // memory) is rebuilt, the same, when a loop is measured.
   struct LoopKeyframe {
     int id = -1;
     int64_t frame_index = -1;
     double timestamp_s = 0.0;
-    std::shared_ptr<const ImagePyramid> pyramid;
+    cv::Mat image;
     CompactDepthMap depth;
-
-    Keyframe Expand() const {
-      Keyframe keyframe;
-      keyframe.id = id;
-      keyframe.frame_index = frame_index;
-      keyframe.timestamp_s = timestamp_s;
-      keyframe.pyramid = pyramid;
-      keyframe.depth = depth.Expand();
-      return keyframe;
-    }
   };
+
+  // The finest level's intensity at 8 bits when that is exact (the engine's
+  // working images are 8-bit), else as it is.
+  static cv::Mat CompactImage(const ImagePyramid& pyramid) {
+    const cv::Mat& intensity = pyramid.level(0).intensity;
+    cv::Mat image;
+    cv::Mat back;
+    intensity.convertTo(image, CV_8U);
+    image.convertTo(back, CV_32F);
+    return cv::norm(back, intensity, cv::NORM_INF) == 0.0 ? image : intensity.clone();
+  }
 
   // Keyframes with their final depth, for loops back to them within the
   // loop window.
   void KeepForLoops(const Keyframe& keyframe) {
     if (!options_.loop.detect_loops || !options_.loop.average_rotations) return;
     loop_keyframes_.push_back({keyframe.id, keyframe.frame_index, keyframe.timestamp_s,
-                               keyframe.pyramid, CompactDepthMap(keyframe.depth)});
+                               CompactImage(*keyframe.pyramid), CompactDepthMap(keyframe.depth)});
     while (!loop_keyframes_.empty() &&
            (loop_keyframes_.front().timestamp_s < keyframe.timestamp_s - options_.loop.window_s ||
             static_cast<int>(loop_keyframes_.size()) > options_.loop_keyframes)) {
@@ -966,8 +969,13 @@ class EgomotionEstimator::Impl {
     }
     const auto pose = keyframe_poses_.find(old_id);
     if (kept == nullptr || pose == keyframe_poses_.end()) return std::nullopt;
+    Keyframe expanded;
+    expanded.id = kept->id;
+    expanded.frame_index = kept->frame_index;
+    expanded.timestamp_s = kept->timestamp_s;
+    expanded.pyramid = MakePyramid(kept->image);
     const Clock::time_point start = Clock::now();
-    const Keyframe expanded = kept->Expand();
+    expanded.depth = kept->depth.Expand();
     const Keyframe* old = &expanded;
     const Sim3d old_from_new = pose->second.inverse() * active_.world_from_keyframe;
     const SE3d guess = SE3d(old_from_new.rotation(), old_from_new.translation()).inverse();
