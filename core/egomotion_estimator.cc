@@ -9,6 +9,7 @@
 #include <cmath>
 #include <deque>
 #include <future>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -17,6 +18,7 @@
 #include "core/geometry/sim3.h"
 #include "core/image/histogram.h"
 #include "core/image/image_pyramid.h"
+#include "core/loop/keyframe_path.h"
 #include "core/vo/keyframe.h"
 
 namespace ego {
@@ -857,6 +859,7 @@ class EgomotionEstimator::Impl {
     mapper_.Propagate(*active_.keyframe, frame_from_keyframe, keyframe.get());
 
     Sim3d world_from_new = active_.world_from_keyframe * Sim3d(frame_from_keyframe.inverse());
+    parent_of_[keyframe->id] = active_.keyframe->id;
     children_.emplace(active_.keyframe->id,
                       ChildKeyframe{active_.keyframe->frame_index, keyframe->id, index,
                                     frame_from_keyframe.rotation()});
@@ -1317,13 +1320,27 @@ class EgomotionEstimator::Impl {
     summary_.time_s["rotation_check"] += SecondsSince(start);
   }
 
-  // New rotations of keyframes from rotation averaging; positions stay.
+  // New rotations of keyframes from rotation averaging; with turn_positions
+  // the keyframes after them move with them (TurnKeyframePath), else their
+  // positions stay.
   void ApplyCorrection(const LocalLoopCloser::Correction& correction) {
-    for (const auto& [id, rotation] : correction.world_from_keyframe) {
-      const auto found = keyframe_poses_.find(id);
-      if (found == keyframe_poses_.end()) continue;
-      Sim3d& pose = found->second;
-      pose = Sim3d(pose.scale(), rotation, pose.translation());
+    std::vector<int> changed;
+    if (options_.turn_positions) {
+      std::map<int, SO3d> rotations;
+      for (const auto& [id, rotation] : correction.world_from_keyframe) {
+        if (keyframe_poses_.count(id) > 0) rotations[id] = rotation;
+      }
+      changed = TurnKeyframePath(parent_of_, rotations, &keyframe_poses_);
+    } else {
+      for (const auto& [id, rotation] : correction.world_from_keyframe) {
+        const auto found = keyframe_poses_.find(id);
+        if (found == keyframe_poses_.end()) continue;
+        found->second.rotation() = rotation;
+        changed.push_back(id);
+      }
+    }
+    for (const int id : changed) {
+      const Sim3d& pose = keyframe_poses_.at(id);
       corrected_keyframes_.insert(id);
       if (active_.keyframe->id == id) active_.world_from_keyframe = pose;
       for (ActiveKeyframe& old : recent_) {
@@ -1480,6 +1497,7 @@ class EgomotionEstimator::Impl {
     SO3d child_from_parent;  // As tracked, before any correction.
   };
   std::map<int, ChildKeyframe> children_;  // By the parent's id.
+  std::map<int, int> parent_of_;           // The keyframe each keyframe was made from, by id.
   int ground_off_run_ = 0;                 // Floors in a row more than ground_max_log_ratio off.
   double ground_last_off_height_ = 1.0;    // The last one's, times the factor applied then.
   // The last rotation_check_span keyframes with their ORB features, oldest first.

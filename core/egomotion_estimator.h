@@ -214,7 +214,12 @@ struct EgomotionOptions {
   LoopClosureOptions loop;
   int loop_keyframes = 32;   // Keyframes kept with their depth for loops, at most.
   bool reinitialize = true;  // Off: --no-reinit.
-  uint64_t seed = 1;         // For the random depth start.
+  // The keyframes after a corrected one move with it: each keeps the
+  // displacement from its parent that tracking measured, turned by the
+  // parent's correction (TurnKeyframePath). Off, positions stay where the
+  // uncorrected rotations put them. Off: --no-turn-positions.
+  bool turn_positions = true;
+  uint64_t seed = 1;  // For the random depth start.
   // Refine the depth map in a worker thread while the next frame is tracked.
   // Either way frame k is tracked against the depth as refined by frames up
   // to k-2, so the results are the same with and without the thread.

@@ -146,6 +146,10 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
   app.add_flag_function(
       "--no-reinit", [options](int64_t) { options->engine.reinitialize = false; },
       "Do not re-estimate the translation after a rotation correction");
+  app.add_flag_function(
+      "--no-turn-positions", [options](int64_t) { options->engine.turn_positions = false; },
+      "Keep the keyframes' positions where they were when rotation averaging turns their "
+      "rotations (by default each keyframe keeps its tracked displacement from its parent)");
   app.add_option("--loop-gauge-sigma", options->engine.loop.gauge_sigma_deg,
                  "Let the floor and the edges turn each averaged window as a whole, its oldest "
                  "keyframe held at this sigma [deg]; 0 holds it fixed. For recordings of a minute "

@@ -6,6 +6,7 @@ egotask_add_library(ego_loop
   SRCS
     pairwise_rotation.cc
     local_loop_closer.cc
+    keyframe_path.cc
   PUBLIC_DEPS
     ego_base
     ego_geometry
@@ -18,6 +19,7 @@ egotask_add_library(ego_loop
 )
 
 egotask_add_test(pairwise_rotation_test SRCS pairwise_rotation_test.cc DEPS ego_loop TIMEOUT 60)
+egotask_add_test(keyframe_path_test SRCS keyframe_path_test.cc DEPS ego_loop TIMEOUT 60)
 egotask_add_test(local_loop_closer_test SRCS local_loop_closer_test.cc DEPS ego_loop TIMEOUT 60)
 
 # Time and accuracy per pair at 640x480 (scripts/bench/pairwise_rotation.sh).
