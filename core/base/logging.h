@@ -6,7 +6,7 @@
 
 namespace ego {
 
-// One logger for the whole project (STYLE.md, 12). Libraries log through it;
+// One logger for the whole project. Libraries log through it;
 // the default sink writes "egotask: warning: ..." lines to stderr. The CLI
 // sets the level from --quiet / --verbose; tests may install their own sink.
 enum class LogLevel { kDebug = 0, kInfo = 1, kWarning = 2, kError = 3, kSilent = 4 };

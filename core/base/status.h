@@ -1,15 +1,16 @@
 #pragma once
 
-#include <cassert>
 #include <optional>
 #include <string>
 #include <utility>
 #include <variant>
 
+#include "core/base/check.h"
+
 namespace ego {
 
 // What kind of failure a Status reports. Data-dependent failures and bad user
-// input are Status values; programmer errors are assertions (STYLE.md, 8).
+// input are Status values; programmer errors are EGO_CHECK failures (core/base/check.h).
 enum class StatusCode {
   kOk = 0,
   kInvalidArgument,  // A flag, option or parameter out of range.
@@ -57,22 +58,22 @@ class [[nodiscard]] StatusOr {
  public:
   StatusOr(T value) : data_(std::move(value)) {}        // NOLINT(google-explicit-constructor)
   StatusOr(Status status) : data_(std::move(status)) {  // NOLINT(google-explicit-constructor)
-    assert(!std::get<Status>(data_).ok() && "StatusOr needs a value or an error");
+    EGO_CHECK(!std::get<Status>(data_).ok());           // A StatusOr needs a value or an error.
   }
 
   bool ok() const { return std::holds_alternative<T>(data_); }
   Status status() const { return ok() ? Status::Ok() : std::get<Status>(data_); }
 
   const T& value() const& {
-    assert(ok());
+    EGO_CHECK(ok());
     return std::get<T>(data_);
   }
   T& value() & {
-    assert(ok());
+    EGO_CHECK(ok());
     return std::get<T>(data_);
   }
   T&& value() && {
-    assert(ok());
+    EGO_CHECK(ok());
     return std::get<T>(std::move(data_));
   }
   const T& operator*() const& { return value(); }
@@ -92,3 +93,15 @@ class [[nodiscard]] StatusOr {
     ::ego::Status ego_status_ = (expr);        \
     if (!ego_status_.ok()) return ego_status_; \
   } while (false)
+
+// EGO_ASSIGN_OR_RETURN(auto video, OpenVideo(path)): evaluates `expr` (a
+// StatusOr), returns its Status from the calling function when it is not ok,
+// else moves its value into `lhs`.
+#define EGO_ASSIGN_OR_RETURN(lhs, expr) \
+  EGO_ASSIGN_OR_RETURN_IMPL_(EGO_STATUS_CONCAT_(ego_statusor_, __LINE__), lhs, expr)
+#define EGO_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, expr) \
+  auto tmp = (expr);                               \
+  if (!tmp.ok()) return tmp.status();              \
+  lhs = std::move(tmp).value()
+#define EGO_STATUS_CONCAT_(a, b) EGO_STATUS_CONCAT_INNER_(a, b)
+#define EGO_STATUS_CONCAT_INNER_(a, b) a##b

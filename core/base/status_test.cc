@@ -34,6 +34,25 @@ TEST(StatusTest, ReturnIfErrorPropagates) {
   EXPECT_EQ(Chain(0).code(), StatusCode::kInvalidArgument);
 }
 
+StatusOr<int> Doubled(int x) {
+  EGO_ASSIGN_OR_RETURN(const int positive, ParsePositive(x));
+  return 2 * positive;
+}
+
+TEST(StatusTest, AssignOrReturnAssignsOrPropagates) {
+  ASSERT_TRUE(Doubled(4).ok());
+  EXPECT_EQ(*Doubled(4), 8);
+  const StatusOr<int> bad = Doubled(-4);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.status().message(), "must be positive");
+}
+
+TEST(CheckDeathTest, FailedCheckAbortsInEveryBuild) {
+  EXPECT_DEATH(EGO_CHECK(1 + 1 == 3), "check failed: 1 \\+ 1 == 3");
+  StatusOr<int> bad = ParsePositive(-1);
+  EXPECT_DEATH((void)bad.value(), "check failed: ok\\(\\)");
+}
+
 TEST(LoggingTest, LevelFiltersAndSinkReceives) {
   std::vector<std::string> lines;
   SetLogSink([&](LogLevel, const std::string& m) { lines.push_back(m); });
