@@ -9,6 +9,8 @@
 #   scripts/bench/same_output.sh BASE_BIN NEW_BIN [WORK_DIR]
 #   QUICK=1 scripts/bench/same_output.sh ...   # two videos, fewer tasks
 #   SHARED=/nonexistent ...                    # without the real recordings
+# A WORK_DIR used again keeps the base binary's outputs (same binary, same
+# arguments) and runs only the new one.
 #
 # Prints one line per compared output ("same" or "DIFFERENT: ...") and
 # exits 0 only when every output is the same.
@@ -28,6 +30,7 @@ for b in "$BASE" "$NEW"; do
 done
 mkdir -p "$WORK"
 WORK=$(realpath "$WORK")
+BASE_SUM=$(sha1sum "$BASE" | cut -d' ' -f1)
 echo "same_output: base $BASE, new $NEW, work $WORK"
 
 differences=0
@@ -89,18 +92,25 @@ compare() {
 run() {
   local name=$1
   shift
-  local which bin out args a code
+  local which bin out args a code recipe
   for which in base new; do
     bin=$BASE
     [ $which = new ] && bin=$NEW
     out=$WORK/$name/$which
-    rm -rf "$out"
-    mkdir -p "$out"
     args=()
     for a in "$@"; do args+=("${a//OUT/$out}"); done
+    # The base binary's outputs are kept for the next run with the same
+    # binary and arguments (WORK reused).
+    recipe="$BASE_SUM ${args[*]}"
+    if [ $which = base ] && [ -f "$out.recipe" ] && [ "$(cat "$out.recipe")" = "$recipe" ]; then
+      continue
+    fi
+    rm -rf "$out" "$out.recipe"
+    mkdir -p "$out"
     code=0
     (cd "$out" && "$bin" "${args[@]}" >"$out.stdout" 2>"$out.stderr") || code=$?
     echo "$code" >"$out.code"
+    [ $which = base ] && echo "$recipe" >"$out.recipe"
   done
   if ! cmp -s "$WORK/$name/base.code" "$WORK/$name/new.code"; then
     echo "DIFFERENT: $name: exit $(cat "$WORK/$name/base.code") vs $(cat "$WORK/$name/new.code")"
@@ -197,9 +207,9 @@ if [ "$QUICK" != 1 ]; then
   done
   run "fastforward-stabilize-sharp5" fastforward "${VIDEO[sharp5]}/video.mp4" \
     --trajectory "${TRAJ[sharp5]}" --stabilize -o OUT/ff.mp4 --frames OUT/f.json
-  run "train-segment" train segment --data "$t" "$m/labels.json" "${TRAJ[stairs1]}" \
+  run "train-segment" train segment --data "$t" "$m/labels.json" --data "${TRAJ[stairs1]}" \
     "$s/labels.json" -o OUT/model.json
-  run "train-stairs" train stairs --data "$t" "$m/labels.json" "${TRAJ[stairs1]}" \
+  run "train-stairs" train stairs --data "$t" "$m/labels.json" --data "${TRAJ[stairs1]}" \
     "$s/labels.json" -o OUT/model.json
   run "probe-mixed1" probe "$m/video.mp4" --json
 fi
