@@ -2,7 +2,7 @@
 
 namespace ego::cli {
 
-// One function per subcommand (STYLE.md, 13). argv[0] is the subcommand's name.
+// One function per subcommand. argv[0] is the subcommand's name.
 int RunProbe(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunSynth(int argc, char** argv);
