@@ -32,3 +32,16 @@ if((EGOTASK_SANITIZE OR EGOTASK_FUZZ) AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(bad_input_cli_test.cc determinism_cli_test.cc report_cli_test.cc
     PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
+
+# The dependency table of docs/architecture.md against the CMake files
+# (scripts/lint/dependency_table.py --write rewrites it), and the script's own tests.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME tests/dependency_table
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/lint/dependency_table.py --check)
+  add_test(NAME tests/dependency_table_script
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/lint/dependency_table_test.py)
+  set_tests_properties(tests/dependency_table tests/dependency_table_script PROPERTIES TIMEOUT 60)
+else()
+  message(WARNING "python3 not found: tests/dependency_table is not run")
+endif()
