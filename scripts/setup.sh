@@ -16,6 +16,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   ffmpeg          # ffprobe/ffmpeg: reference numbers in tests and benchmarks only
   chromium chromium-driver curl  # the report page test in a headless browser (tests/report_browser_test.cc)
+  python3         # the dependency-table check (scripts/lint/dependency_table.py) and bench scripts
 )
 # Test and development tools: clang with its sanitizer and libFuzzer runtimes
 # (scripts/fuzz.sh), time (peak RSS in scripts/bench/long_run.sh).
