@@ -216,16 +216,39 @@ class FrameConverter {
       return UnsupportedError(std::string("cannot convert frames of pixel format ") +
                               (name ? name : "unknown"));
     }
+    AVFrame* converted = ConvertedFrame(width, height);
+    if (converted == nullptr) return InternalError("out of memory");
+    sws_scale(context, decoded.data, decoded.linesize, 0, decoded.height, converted->data,
+              converted->linesize);
     const int type = output_format_ == AV_PIX_FMT_GRAY8 ? CV_8UC1 : CV_8UC3;
     // A fresh matrix each frame: callers may keep the previous one.
-    *output = cv::Mat(height, width, type);
-    uint8_t* planes[4] = {output->data, nullptr, nullptr, nullptr};
-    int strides[4] = {static_cast<int>(output->step[0]), 0, 0, 0};
-    sws_scale(context, decoded.data, decoded.linesize, 0, decoded.height, planes, strides);
+    *output = cv::Mat(height, width, type, converted->data[0],
+                      static_cast<size_t>(converted->linesize[0]))
+                  .clone();
     return Status::Ok();
   }
 
  private:
+  // swscale's output, laid out by libav (rows padded and aligned), made on
+  // first use and when the size changes. swscale's SIMD converters write
+  // whole blocks of pixels: into a matrix whose rows are exactly `width`
+  // pixels they write past the end of each row (and of the buffer: heap
+  // corruption) or, where the row stride is too short for a block, leave the
+  // last pixels of each row unwritten, for widths that are not a multiple of
+  // 16 (e.g. 424, 322).
+  AVFrame* ConvertedFrame(int width, int height) {
+    if (converted_ != nullptr && converted_->width == width && converted_->height == height) {
+      return converted_.get();
+    }
+    converted_.reset(av_frame_alloc());
+    if (converted_ == nullptr) return nullptr;
+    converted_->format = output_format_;
+    converted_->width = width;
+    converted_->height = height;
+    if (av_frame_get_buffer(converted_.get(), 0) < 0) converted_.reset();
+    return converted_.get();
+  }
+
   // Formats whose first plane is 8-bit luma, one byte a pixel (the planar
   // and semi-planar YUV and gray formats that decoders produce).
   static bool HasPlainLumaPlane(const AVFrame& decoded) {
@@ -274,6 +297,7 @@ class FrameConverter {
 
   AVPixelFormat output_format_;
   CachedScaler scaler_;
+  AvFramePtr converted_;     // See ConvertedFrame().
   cv::Mat limited_to_full_;  // 256-entry lookup table, made on first use.
 };
 

@@ -4,13 +4,17 @@
 #include <opencv2/imgproc.hpp>
 
 #include <unistd.h>
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/base/logging.h"
@@ -143,6 +147,74 @@ ReadResult ReadAll(const fs::path& path, const FrameSourceOptions& options = {})
   SetLogSink(nullptr);
   return result;
 }
+
+// A cv::Mat allocator that fills every buffer it makes with kPoison and
+// keeps kGuardBytes more of it past the end, checked when the buffer is
+// freed: a write past a matrix's end is counted, and pixels a conversion
+// left unwritten keep the poison.
+class GuardedMatAllocator final : public cv::MatAllocator {
+ public:
+  static constexpr size_t kGuardBytes = 256;
+  static constexpr uint8_t kPoison = 0x5a;
+
+  cv::UMatData* allocate(int dims, const int* sizes, int type, void* data, size_t* step,
+                         cv::AccessFlag, cv::UMatUsageFlags) const override {
+    size_t total = CV_ELEM_SIZE(type);
+    for (int i = dims - 1; i >= 0; --i) {
+      if (step != nullptr) {
+        if (data != nullptr && step[i] != cv::Mat::AUTO_STEP) {
+          total = step[i];
+        } else {
+          step[i] = total;
+        }
+      }
+      total *= static_cast<size_t>(sizes[i]);
+    }
+    auto* u = new cv::UMatData(this);
+    u->size = total;
+    if (data != nullptr) {
+      u->data = u->origdata = static_cast<uchar*>(data);
+      u->flags |= cv::UMatData::USER_ALLOCATED;
+    } else {
+      u->data = u->origdata = static_cast<uchar*>(cv::fastMalloc(total + kGuardBytes));
+      std::memset(u->data, kPoison, total + kGuardBytes);
+    }
+    return u;
+  }
+  bool allocate(cv::UMatData* u, cv::AccessFlag, cv::UMatUsageFlags) const override {
+    return u != nullptr;
+  }
+  void deallocate(cv::UMatData* u) const override {
+    if (u == nullptr) return;
+    if (!(u->flags & cv::UMatData::USER_ALLOCATED)) {
+      const uchar* guard = u->origdata + u->size;
+      if (std::any_of(guard, guard + kGuardBytes, [](uchar b) { return b != kPoison; })) {
+        ++overruns_;
+      }
+      cv::fastFree(u->origdata);
+    }
+    delete u;
+  }
+  int overruns() const { return overruns_; }
+
+ private:
+  mutable std::atomic<int> overruns_{0};
+};
+
+// Makes `allocator` OpenCV's default for the matrices made in its scope.
+class ScopedDefaultAllocator {
+ public:
+  explicit ScopedDefaultAllocator(cv::MatAllocator* allocator)
+      : previous_(cv::Mat::getDefaultAllocator()) {
+    cv::Mat::setDefaultAllocator(allocator);
+  }
+  ~ScopedDefaultAllocator() { cv::Mat::setDefaultAllocator(previous_); }
+  ScopedDefaultAllocator(const ScopedDefaultAllocator&) = delete;
+  ScopedDefaultAllocator& operator=(const ScopedDefaultAllocator&) = delete;
+
+ private:
+  cv::MatAllocator* previous_;
+};
 
 class VideoReaderTest : public ::testing::Test {
  protected:
@@ -298,6 +370,47 @@ TEST_F(VideoReaderTest, MaxWidthDownscalesKeepingAspect) {
   read = ReadAll(Path("h264.mp4"), options);
   ASSERT_FALSE(read.frames.empty());
   EXPECT_EQ(read.frames[0].gray.cols, kWidth);
+}
+
+// swscale converts colour in blocks of 16 pixels. Frames of widths that are
+// not a multiple of 16 are still whole (their last columns converted) and
+// nothing is written past their buffers (at 424 px that corrupted the heap).
+TEST_F(VideoReaderTest, ColorFramesOfAnyWidthAreWholeAndInBounds) {
+  static GuardedMatAllocator allocator;  // Outlives every matrix it makes.
+  const cv::Vec3b color(40, 120, 200);
+  for (const auto& [width, height] :
+       std::vector<std::pair<int, int>>{{322, 240}, {330, 240}, {424, 320}, {426, 240}}) {
+    const fs::path path = Path("width" + std::to_string(width) + ".mp4");
+    VideoWriterOptions options;
+    options.width = width;
+    options.height = height;
+    StatusOr<std::unique_ptr<VideoWriter>> writer = VideoWriter::Open(path.string(), options);
+    ASSERT_TRUE(writer.ok()) << writer.status().ToString();
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_TRUE((*writer)->Write(cv::Mat(height, width, CV_8UC3, cv::Scalar(color))).ok());
+    }
+    ASSERT_TRUE((*writer)->Close().ok());
+    {
+      ScopedDefaultAllocator guarded(&allocator);
+      FrameSourceOptions read_options;
+      read_options.color = true;
+      ReadResult read = ReadAll(path, read_options);
+      ASSERT_EQ(read.frames.size(), 3u) << width;
+      for (const Frame& frame : read.frames) {
+        ASSERT_EQ(frame.color.size(), cv::Size(width, height));
+        for (int y = 0; y < height; ++y) {
+          for (int x : {0, width - 2, width - 1}) {
+            const cv::Vec3b pixel = frame.color.at<cv::Vec3b>(y, x);
+            for (int c = 0; c < 3; ++c) {
+              ASSERT_NEAR(pixel[c], color[c], 8)
+                  << width << "x" << height << " at " << x << "," << y << " channel " << c;
+            }
+          }
+        }
+      }
+    }
+    EXPECT_EQ(allocator.overruns(), 0) << "a write past a frame of width " << width;
+  }
 }
 
 TEST_F(VideoReaderTest, RotationMetadataTurnsFramesUpright) {
