@@ -1,9 +1,10 @@
 egotask_add_library(ego_cli SRCS cli_common.cc progress.cc trajectory_run.cc
   PUBLIC_DEPS ego_base ego_datasets ego_egomotion CLI11::CLI11)
 
-egotask_add_executable(egotask
-  SRCS main.cc
-    probe_command.cc
+# The subcommands: each parses its flags into an options struct and calls a
+# pipeline declared in its header, so tests can run a pipeline without argv.
+egotask_add_library(ego_commands
+  SRCS probe_command.cc
     eval_command.cc
     synth_command.cc
     egomotion_command.cc
@@ -12,14 +13,17 @@ egotask_add_executable(egotask
     gaze_command.cc
     report_command.cc
     task_runs.cc
-  DEPS ego_cli ego_datasets ego_synth ego_eval ego_egomotion ego_segment ego_stairs
+  PUBLIC_DEPS ego_cli ego_datasets ego_synth ego_eval ego_egomotion ego_segment ego_stairs
     ego_fastforward ego_gaze ego_report nlohmann_json::nlohmann_json)
 # The default activity models: found at run time beside an installed binary
 # (share/egotask/models), else in the source tree (compiled in for build trees).
-target_compile_definitions(egotask PRIVATE EGOTASK_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_definitions(ego_commands PRIVATE EGOTASK_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
+
+egotask_add_executable(egotask SRCS main.cc DEPS ego_commands)
 # GCC 12's -Wmaybe-uninitialized gives false positives inside libstdc++'s
 # std::regex (its std::function states) under ASan/UBSan instrumentation.
 if((EGOTASK_SANITIZE OR EGOTASK_FUZZ) AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(ego_commands PRIVATE -Wno-maybe-uninitialized)
   target_compile_options(egotask PRIVATE -Wno-maybe-uninitialized)
 endif()
 install(TARGETS egotask RUNTIME DESTINATION bin)

@@ -16,6 +16,7 @@
 
 #include "apps/egotask/cli_common.h"
 #include "apps/egotask/commands.h"
+#include "apps/egotask/gaze_command.h"
 #include "apps/egotask/task_runs.h"
 #include "apps/egotask/trajectory_run.h"
 #include "core/base/logging.h"
@@ -74,7 +75,245 @@ StatusOr<FixationResult> RunFlowBaseline(const std::string& video,
   return result;
 }
 
+// The thumbnail of fixation k: fixation_<k>.<format> in the --thumbnails folder.
+std::string ThumbnailPath(const GazeCommandOptions& options, size_t k) {
+  char name[64];
+  std::snprintf(name, sizeof(name), "fixation_%03zu.%s", k, options.thumbnail_format.c_str());
+  return (std::filesystem::path(options.thumbnails) / name).string();
+}
+
+StatusOr<GazeFixations> FindFlowFixations(const GazeCommandOptions& options) {
+  std::vector<double> middles;
+  GazeFixations found;
+  EGO_ASSIGN_OR_RETURN(found.result, RunFlowBaseline(options.input, options.run, options.flow_width,
+                                                     options.flow, &middles));
+  for (size_t k = 0; k < found.result.fixations.size(); ++k) {
+    const auto& f = found.result.fixations[k];
+    char caption[96];
+    std::snprintf(caption, sizeof(caption), "flow fixation %zu: %.1f-%.1f s", k, f.start_s,
+                  f.end_s);
+    found.requests.push_back({middles[k], std::nullopt, caption, ThumbnailPath(options, k)});
+  }
+  return found;
+}
+
+// The video's frame rate and camera (at the thumbnail width), for frame
+// indices and fixated pixels.
+struct VideoGeometry {
+  double fps = 0.0;
+  std::optional<CameraModel> camera;
+};
+
+StatusOr<VideoGeometry> ProbeVideoGeometry(const GazeCommandOptions& options) {
+  VideoGeometry geometry;
+  if (options.input.empty()) return geometry;
+  FrameSourceOptions probe_options = options.run.source;
+  probe_options.max_width = options.thumbnail_width;
+  EGO_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> probe,
+                       OpenFrameSource(options.input, probe_options));
+  geometry.fps = probe->info().fps;
+  EGO_ASSIGN_OR_RETURN(geometry.camera, ChooseCamera(options.run, options.input,
+                                                     probe->info().width, probe->info().height));
+  return geometry;
+}
+
+// The egomotion of options.input, written to --save-trajectory when asked.
+StatusOr<Trajectory> ComputeGazeTrajectory(const GazeCommandOptions& options) {
+  EGO_ASSIGN_OR_RETURN(TrajectoryRun run, ComputeTrajectory(options.input, options.run));
+  EGO_LOG(kInfo) << "gaze: " << run.engine.BriefReport();
+  if (!options.save_trajectory.empty()) {
+    Status written = WriteTumTrajectory(options.save_trajectory, run.trajectory);
+    run.summary.trajectory = options.save_trajectory;
+    if (written.ok()) {
+      written = WriteTrajectorySummaryJson(TrajectorySummaryPathFor(options.save_trajectory),
+                                           run.summary);
+    }
+    EGO_RETURN_IF_ERROR(written);
+  }
+  return std::move(run.trajectory);
+}
+
+// The trajectory of --trajectory, with the per-frame status of the summary
+// beside it: lost frames repeat an old pose.
+StatusOr<Trajectory> ReadGazeTrajectory(const GazeCommandOptions& options) {
+  EGO_ASSIGN_OR_RETURN(Trajectory trajectory,
+                       LoadOrComputeTrajectory("", options.trajectory_path, options.run));
+  const std::string summary_path = TrajectorySummaryPathFor(options.trajectory_path);
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(summary_path, ec)) {
+    StatusOr<TrajectorySummary> summary = ReadTrajectorySummaryJson(summary_path);
+    if (summary.ok() && !summary->per_frame.empty()) {
+      (void)MergeFrameRecords(*summary, &trajectory);
+    }
+  }
+  return trajectory;
+}
+
+StatusOr<GazeFixations> FindGeometryFixations(const GazeCommandOptions& options) {
+  EGO_ASSIGN_OR_RETURN(const VideoGeometry geometry, ProbeVideoGeometry(options));
+  EGO_ASSIGN_OR_RETURN(const Trajectory trajectory, options.trajectory_path.empty()
+                                                        ? ComputeGazeTrajectory(options)
+                                                        : ReadGazeTrajectory(options));
+  if (StopRequested()) return CancelledError("stopped");
+  const std::vector<GazeFrame> frames = ToGazeFrames(trajectory, geometry.fps);
+  EGO_ASSIGN_OR_RETURN(
+      const GazeResult gaze,
+      DetectFixations(frames, options.gaze, geometry.camera ? &*geometry.camera : nullptr));
+  EGO_LOG(kInfo) << "gaze: " << gaze.summary.BriefReport();
+  GazeFixations found;
+  CollectFixations(
+      gaze, frames, [&](size_t k) { return ThumbnailPath(options, k); }, &found.result,
+      &found.requests);
+  return found;
+}
+
+// Through a temporary file so that stdout gets exactly what -o would.
+Status PrintFixationJson(const FixationResult& result) {
+  const std::string temporary =
+      TemporarySiblingPath((std::filesystem::temp_directory_path() / "egotask_gaze.json").string());
+  EGO_RETURN_IF_ERROR(WriteFixationJson(temporary, result));
+  std::FILE* f = std::fopen(temporary.c_str(), "rb");
+  if (f != nullptr) {
+    char buffer[4096];
+    size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0) std::fwrite(buffer, 1, n, stdout);
+    std::fclose(f);
+  }
+  std::filesystem::remove(temporary);
+  return Status::Ok();
+}
+
+void AddGazeOptions(CLI::App& app, GazeOptions* options) {
+  app.add_option("--window", options->window_s, "Moving window [s]")->capture_default_str();
+  app.add_option("--window-step", options->window_step_s, "Step between windows [s]")
+      ->capture_default_str();
+  app.add_option("--max-ray-angle", options->max_ray_angle_deg,
+                 "Largest angle of a ray to the fixated point or direction [deg]")
+      ->capture_default_str();
+  app.add_option("--min-convergence", options->min_convergence_deg,
+                 "Smallest RMS angle of converging rays about their mean direction [deg]")
+      ->capture_default_str();
+  app.add_option("--convergence-to-spread", options->min_convergence_to_spread,
+                 "Converging: smallest convergence / RMS angle of the rays to the point [ratio]")
+      ->capture_default_str();
+  app.add_option("--standing-speed", options->max_standing_speed_ratio,
+                 "Stare: largest speed of the camera centres, relative to walking [ratio]")
+      ->capture_default_str();
+  app.add_option("--min-duration", options->min_duration_s, "Shortest fixation [s]")
+      ->capture_default_str();
+  app.add_option("--context", options->context_s,
+                 "Time before and after a fixation searched for head rotation [s]")
+      ->capture_default_str();
+  app.add_option("--context-rotation", options->min_context_rotation_deg,
+                 "Head rotation needed within --context of a fixation [deg]")
+      ->capture_default_str();
+}
+
+void AddFlowOptions(CLI::App& app, FlowGazeOptions* options, int* flow_width) {
+  app.add_option("--flow-smoothing", options->smoothing_s,
+                 "Flow: moving average of the displacement curves [s]")
+      ->capture_default_str();
+  app.add_option("--flow-threshold", options->max_difference_fraction,
+                 "Flow: largest raw - smoothed displacement, fraction of the width [ratio]")
+      ->capture_default_str();
+  app.add_option("--flow-blocks", options->min_block_fraction,
+                 "Flow: fraction of blocks that must be still [ratio]")
+      ->capture_default_str();
+  app.add_option("--flow-erosion", options->erosion_frames, "Flow: erosion [frames]")
+      ->capture_default_str();
+  app.add_option("--flow-width", *flow_width, "Flow: width the curves are measured at [px]")
+      ->check(CLI::Range(64, 4096))
+      ->capture_default_str();
+}
+
+// The inputs and outputs of the command: VIDEO, --trajectory, -o,
+// --thumbnails and --method.
+void AddGazeIoOptions(CLI::App& app, GazeCommandOptions* options) {
+  app.add_option("VIDEO", options->input,
+                 "Video file, image folder, TUM or EuRoC sequence (its egomotion is computed "
+                 "unless --trajectory is given; with --trajectory it is read for thumbnails)");
+  app.add_option("--trajectory", options->trajectory_path, "Trajectory file (TUM, KITTI or EuRoC)");
+  app.add_option("--save-trajectory", options->save_trajectory,
+                 "Also write the computed trajectory (TUM) and its summary JSON beside it");
+  app.add_option("-o,--output", options->output,
+                 "Fixations JSON (egotask.gaze/1); stdout when not given");
+  app.add_option("--thumbnails", options->thumbnails,
+                 "Folder for one frame of each fixation with the point marked (needs VIDEO)");
+  app.add_option("--thumbnail-width", options->thumbnail_width, "Width of the thumbnails [px]")
+      ->check(CLI::Range(64, 4096))
+      ->capture_default_str();
+  app.add_option("--thumbnail-format", options->thumbnail_format, "jpg or png")
+      ->check(CLI::IsMember({"jpg", "png"}))
+      ->capture_default_str();
+  app.add_option("--method", options->method,
+                 "geometry: view vectors of the trajectory; flow: Poleg et al. 2014 on the "
+                 "cumulative displacement curves (needs VIDEO)")
+      ->check(CLI::IsMember({"geometry", "flow"}))
+      ->capture_default_str();
+}
+
 }  // namespace
+
+Status GazeCommandOptions::Validate() const {
+  std::string why;
+  if (!gaze.Check(&why)) return InvalidArgumentError(why);
+  if (!flow.Check(&why)) return InvalidArgumentError(why);
+  if (input.empty() && trajectory_path.empty()) {
+    return InvalidArgumentError("give a VIDEO or --trajectory FILE");
+  }
+  if (method == "flow" && input.empty())
+    return InvalidArgumentError("--method flow needs the VIDEO");
+  if (!save_trajectory.empty() && (input.empty() || !trajectory_path.empty())) {
+    return InvalidArgumentError("--save-trajectory needs a VIDEO and no --trajectory");
+  }
+  if (!thumbnails.empty() && input.empty()) {
+    return InvalidArgumentError("--thumbnails needs the VIDEO");
+  }
+  return Status::Ok();
+}
+
+Status CheckGazeOutputs(const GazeCommandOptions& options) {
+  std::error_code ec;
+  if (!options.output.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(options.output).parent_path();
+    // The atomic write renames a temporary file over the output: over a
+    // device such as /dev/null that would replace the device.
+    if (std::filesystem::exists(options.output, ec) &&
+        !std::filesystem::is_regular_file(options.output, ec)) {
+      return InvalidArgumentError(options.output + ": not a regular file");
+    }
+    if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
+      return NotFoundError(options.output + ": no such folder");
+    }
+  }
+  // The folder is created once the fixations are known: a bad input leaves no folder.
+  if (!options.thumbnails.empty() && std::filesystem::exists(options.thumbnails, ec) &&
+      !std::filesystem::is_directory(options.thumbnails, ec)) {
+    return InvalidArgumentError(options.thumbnails + ": exists and is not a folder");
+  }
+  return Status::Ok();
+}
+
+StatusOr<GazeFixations> FindGazeFixations(const GazeCommandOptions& options) {
+  return options.method == "flow" ? FindFlowFixations(options) : FindGeometryFixations(options);
+}
+
+Status WriteGazeResults(const GazeCommandOptions& options, const GazeFixations& fixations) {
+  if (!options.thumbnails.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.thumbnails, ec);
+    if (ec || !std::filesystem::is_directory(options.thumbnails, ec)) {
+      return NotFoundError(options.thumbnails + ": cannot create the folder");
+    }
+  }
+  EGO_RETURN_IF_ERROR(options.output.empty() ? PrintFixationJson(fixations.result)
+                                             : WriteFixationJson(options.output, fixations.result));
+  if (!options.thumbnails.empty()) {
+    EGO_RETURN_IF_ERROR(
+        WriteThumbnails(options.input, fixations.requests, options.thumbnail_width));
+  }
+  return Status::Ok();
+}
 
 int RunGaze(int argc, char** argv) {
   CLI::App app(
@@ -82,225 +321,28 @@ int RunGaze(int argc, char** argv) {
       "(while walking) or keep one direction (standing), within a moving window",
       "egotask gaze");
   AddCommonOptions(app);
-  std::string input;
-  std::string trajectory_path;
-  std::string output;
-  std::string save_trajectory;
-  std::string thumbnails;
-  std::string method = "geometry";
-  int thumbnail_width = 480;
-  std::string thumbnail_format = "jpg";
-  int flow_width = 320;
+  GazeCommandOptions options;
+  options.run.progress_label = "gaze: egomotion";
   bool no_progress = false;
-  GazeOptions options;
-  FlowGazeOptions flow_options;
-  TrajectoryRunOptions run_options;
-  run_options.progress_label = "gaze: egomotion";
-  app.add_option("VIDEO", input,
-                 "Video file, image folder, TUM or EuRoC sequence (its egomotion is computed "
-                 "unless --trajectory is given; with --trajectory it is read for thumbnails)");
-  app.add_option("--trajectory", trajectory_path, "Trajectory file (TUM, KITTI or EuRoC)");
-  app.add_option("--save-trajectory", save_trajectory,
-                 "Also write the computed trajectory (TUM) and its summary JSON beside it");
-  app.add_option("-o,--output", output, "Fixations JSON (egotask.gaze/1); stdout when not given");
-  app.add_option("--thumbnails", thumbnails,
-                 "Folder for one frame of each fixation with the point marked (needs VIDEO)");
-  app.add_option("--thumbnail-width", thumbnail_width, "Width of the thumbnails [px]")
-      ->check(CLI::Range(64, 4096))
-      ->capture_default_str();
-  app.add_option("--thumbnail-format", thumbnail_format, "jpg or png")
-      ->check(CLI::IsMember({"jpg", "png"}))
-      ->capture_default_str();
-  app.add_option("--method", method,
-                 "geometry: view vectors of the trajectory; flow: Poleg et al. 2014 on the "
-                 "cumulative displacement curves (needs VIDEO)")
-      ->check(CLI::IsMember({"geometry", "flow"}))
-      ->capture_default_str();
-  app.add_option("--window", options.window_s, "Moving window [s]")->capture_default_str();
-  app.add_option("--window-step", options.window_step_s, "Step between windows [s]")
-      ->capture_default_str();
-  app.add_option("--max-ray-angle", options.max_ray_angle_deg,
-                 "Largest angle of a ray to the fixated point or direction [deg]")
-      ->capture_default_str();
-  app.add_option("--min-convergence", options.min_convergence_deg,
-                 "Smallest RMS angle of converging rays about their mean direction [deg]")
-      ->capture_default_str();
-  app.add_option("--convergence-to-spread", options.min_convergence_to_spread,
-                 "Converging: smallest convergence / RMS angle of the rays to the point [ratio]")
-      ->capture_default_str();
-  app.add_option("--standing-speed", options.max_standing_speed_ratio,
-                 "Stare: largest speed of the camera centres, relative to walking [ratio]")
-      ->capture_default_str();
-  app.add_option("--min-duration", options.min_duration_s, "Shortest fixation [s]")
-      ->capture_default_str();
-  app.add_option("--context", options.context_s,
-                 "Time before and after a fixation searched for head rotation [s]")
-      ->capture_default_str();
-  app.add_option("--context-rotation", options.min_context_rotation_deg,
-                 "Head rotation needed within --context of a fixation [deg]")
-      ->capture_default_str();
-  app.add_option("--flow-smoothing", flow_options.smoothing_s,
-                 "Flow: moving average of the displacement curves [s]")
-      ->capture_default_str();
-  app.add_option("--flow-threshold", flow_options.max_difference_fraction,
-                 "Flow: largest raw - smoothed displacement, fraction of the width [ratio]")
-      ->capture_default_str();
-  app.add_option("--flow-blocks", flow_options.min_block_fraction,
-                 "Flow: fraction of blocks that must be still [ratio]")
-      ->capture_default_str();
-  app.add_option("--flow-erosion", flow_options.erosion_frames, "Flow: erosion [frames]")
-      ->capture_default_str();
-  app.add_option("--flow-width", flow_width, "Flow: width the curves are measured at [px]")
-      ->check(CLI::Range(64, 4096))
-      ->capture_default_str();
-  AddTrajectoryRunOptions(app, &run_options);
+  AddGazeIoOptions(app, &options);
+  AddGazeOptions(app, &options.gaze);
+  AddFlowOptions(app, &options.flow, &options.flow_width);
+  AddTrajectoryRunOptions(app, &options.run);
   app.add_flag("--no-progress", no_progress, "No progress line on stderr");
   if (const int code = Parse(app, argc, argv); code >= 0) return code;
-  run_options.progress = !no_progress;
-  flow_options.min_duration_s = options.min_duration_s;
+  options.run.progress = !no_progress;
+  options.flow.min_duration_s = options.gaze.min_duration_s;
 
-  std::string why;
-  if (!options.Check(&why)) return Fail(kCommand, InvalidArgumentError(why));
-  if (!flow_options.Check(&why)) return Fail(kCommand, InvalidArgumentError(why));
-  if (input.empty() && trajectory_path.empty()) {
-    return Fail(kCommand, InvalidArgumentError("give a VIDEO or --trajectory FILE"));
-  }
-  if (method == "flow" && input.empty()) {
-    return Fail(kCommand, InvalidArgumentError("--method flow needs the VIDEO"));
-  }
-  if (!save_trajectory.empty() && (input.empty() || !trajectory_path.empty())) {
-    return Fail(kCommand,
-                InvalidArgumentError("--save-trajectory needs a VIDEO and no --trajectory"));
-  }
-  if (!thumbnails.empty() && input.empty()) {
-    return Fail(kCommand, InvalidArgumentError("--thumbnails needs the VIDEO"));
-  }
-  // Check the output folders before the long work.
-  if (!output.empty()) {
-    const std::filesystem::path parent = std::filesystem::path(output).parent_path();
-    std::error_code ec;
-    // The atomic write renames a temporary file over the output: over a
-    // device such as /dev/null that would replace the device.
-    if (std::filesystem::exists(output, ec) && !std::filesystem::is_regular_file(output, ec)) {
-      return Fail(kCommand, InvalidArgumentError(output + ": not a regular file"));
-    }
-    if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
-      return Fail(kCommand, NotFoundError(output + ": no such folder"));
-    }
-  }
-  if (!thumbnails.empty()) {
-    // Created once the fixations are known: a bad input leaves no folder.
-    std::error_code ec;
-    if (std::filesystem::exists(thumbnails, ec) && !std::filesystem::is_directory(thumbnails, ec)) {
-      return Fail(kCommand, InvalidArgumentError(thumbnails + ": exists and is not a folder"));
-    }
-  }
-
+  if (Status valid = options.Validate(); !valid.ok()) return Fail(kCommand, valid);
+  if (Status valid = CheckGazeOutputs(options); !valid.ok()) return Fail(kCommand, valid);
   StopSignalScope stop_signals;
-  FixationResult result;
-  std::vector<ThumbnailRequest> requests;
-  const auto thumbnail_path = [&](size_t k) {
-    char name[64];
-    std::snprintf(name, sizeof(name), "fixation_%03zu.%s", k, thumbnail_format.c_str());
-    return (std::filesystem::path(thumbnails) / name).string();
-  };
-
-  if (method == "flow") {
-    std::vector<double> middles;
-    StatusOr<FixationResult> flow =
-        RunFlowBaseline(input, run_options, flow_width, flow_options, &middles);
-    if (!flow.ok()) return Fail(kCommand, flow.status());
-    result = std::move(flow).value();
-    for (size_t k = 0; k < result.fixations.size(); ++k) {
-      const auto& f = result.fixations[k];
-      char caption[96];
-      std::snprintf(caption, sizeof(caption), "flow fixation %zu: %.1f-%.1f s", k, f.start_s,
-                    f.end_s);
-      requests.push_back({middles[k], std::nullopt, caption, thumbnail_path(k)});
-    }
-  } else {
-    // The video's frame rate and size, for frame indices and the camera.
-    double fps = 0.0;
-    std::optional<CameraModel> camera;
-    if (!input.empty()) {
-      FrameSourceOptions probe_options = run_options.source;
-      probe_options.max_width = thumbnail_width;
-      StatusOr<std::unique_ptr<FrameSource>> probe = OpenFrameSource(input, probe_options);
-      if (!probe.ok()) return Fail(kCommand, probe.status());
-      fps = (*probe)->info().fps;
-      StatusOr<CameraModel> model =
-          ChooseCamera(run_options, input, (*probe)->info().width, (*probe)->info().height);
-      if (!model.ok()) return Fail(kCommand, model.status());
-      camera = *model;
-    }
-    StatusOr<Trajectory> trajectory = InvalidArgumentError("no trajectory");
-    if (trajectory_path.empty()) {
-      StatusOr<TrajectoryRun> run = ComputeTrajectory(input, run_options);
-      if (!run.ok()) return Fail(kCommand, run.status());
-      EGO_LOG(kInfo) << "gaze: " << run->engine.BriefReport();
-      if (!save_trajectory.empty()) {
-        Status written = WriteTumTrajectory(save_trajectory, run->trajectory);
-        run->summary.trajectory = save_trajectory;
-        if (written.ok()) {
-          written =
-              WriteTrajectorySummaryJson(TrajectorySummaryPathFor(save_trajectory), run->summary);
-        }
-        if (!written.ok()) return Fail(kCommand, written);
-      }
-      trajectory = std::move(run->trajectory);
-    } else {
-      trajectory = LoadOrComputeTrajectory("", trajectory_path, run_options);
-    }
-    if (!trajectory.ok()) return Fail(kCommand, trajectory.status());
-    if (!trajectory_path.empty()) {
-      // Lost frames repeat an old pose: their status is in the summary beside the file.
-      const std::string summary_path = TrajectorySummaryPathFor(trajectory_path);
-      std::error_code ec;
-      if (std::filesystem::is_regular_file(summary_path, ec)) {
-        StatusOr<TrajectorySummary> summary = ReadTrajectorySummaryJson(summary_path);
-        if (summary.ok() && !summary->per_frame.empty()) {
-          (void)MergeFrameRecords(*summary, &*trajectory);
-        }
-      }
-    }
-    if (StopRequested()) return Fail(kCommand, CancelledError("stopped"));
-    const std::vector<GazeFrame> frames = ToGazeFrames(*trajectory, fps);
-    StatusOr<GazeResult> gaze = DetectFixations(frames, options, camera ? &*camera : nullptr);
-    if (!gaze.ok()) return Fail(kCommand, gaze.status());
-    EGO_LOG(kInfo) << "gaze: " << gaze->summary.BriefReport();
-    CollectFixations(*gaze, frames, thumbnail_path, &result, &requests);
+  StatusOr<GazeFixations> fixations = FindGazeFixations(options);
+  if (!fixations.ok()) return Fail(kCommand, fixations.status());
+  if (Status written = WriteGazeResults(options, *fixations); !written.ok()) {
+    return Fail(kCommand, written);
   }
-
-  if (!thumbnails.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(thumbnails, ec);
-    if (ec || !std::filesystem::is_directory(thumbnails, ec)) {
-      return Fail(kCommand, NotFoundError(thumbnails + ": cannot create the folder"));
-    }
-  }
-  if (output.empty()) {
-    // Through a temporary file so that stdout gets exactly what -o would.
-    const std::string temporary = TemporarySiblingPath(
-        (std::filesystem::temp_directory_path() / "egotask_gaze.json").string());
-    const Status written = WriteFixationJson(temporary, result);
-    if (!written.ok()) return Fail(kCommand, written);
-    std::FILE* f = std::fopen(temporary.c_str(), "rb");
-    if (f != nullptr) {
-      char buffer[4096];
-      size_t n = 0;
-      while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0) std::fwrite(buffer, 1, n, stdout);
-      std::fclose(f);
-    }
-    std::filesystem::remove(temporary);
-  } else {
-    const Status written = WriteFixationJson(output, result);
-    if (!written.ok()) return Fail(kCommand, written);
-  }
-  if (!thumbnails.empty()) {
-    const Status written = WriteThumbnails(input, requests, thumbnail_width);
-    if (!written.ok()) return Fail(kCommand, written);
-  }
-  EGO_LOG(kInfo) << "gaze: " << result.fixations.size() << " fixations (" << method << ")";
+  EGO_LOG(kInfo) << "gaze: " << fixations->result.fixations.size() << " fixations ("
+                 << options.method << ")";
   if (StopRequested()) return kExitCancelled;
   return kExitOk;
 }

@@ -1,0 +1,141 @@
+// The pipelines of the subcommands called directly with their options
+// structs, without argv or a process: known inputs, known answers.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "apps/egotask/gaze_command.h"
+#include "datasets/task_results.h"
+#include "tests/cli_test_util.h"
+
+namespace ego::cli {
+namespace {
+
+using ego::testing::TemporaryFolder;
+
+constexpr double kDeg = M_PI / 180.0;
+
+// A TUM trajectory at 30 Hz: walking along +x with the head sweeping, and
+// from 8 s to 11 s the optical axis held on `target`.
+void WriteWalkWithFixation(const std::string& path, const Eigen::Vector3d& target) {
+  std::ofstream out(path);
+  out << "# timestamp tx ty tz qx qy qz qw\n";
+  for (int i = 0; i < 600; ++i) {
+    const double t = i / 30.0;
+    const Eigen::Vector3d centre(1.4 * t, 0.0, 1.6 + 0.015 * std::sin(4.0 * M_PI * t));
+    const double yaw = 18.0 * kDeg * std::sin(2.0 * M_PI * 0.35 * t);
+    Eigen::Vector3d z(std::cos(yaw) * std::cos(0.1), std::sin(yaw) * std::cos(0.1), -std::sin(0.1));
+    if (t >= 8.0 && t <= 11.0) z = (target - centre).normalized();
+    const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+    Eigen::Matrix3d rotation;
+    rotation << x, z.cross(x), z;
+    const Eigen::Quaterniond q(rotation);
+    char line[256];
+    std::snprintf(line, sizeof(line), "%.9f %.9f %.9f %.9f %.12f %.12f %.12f %.12f\n", t,
+                  centre.x(), centre.y(), centre.z(), q.x(), q.y(), q.z(), q.w());
+    out << line;
+  }
+}
+
+TEST(GazePipelineTest, FindsTheFixationOfATrajectoryWithThumbnailNames) {
+  TemporaryFolder folder;
+  const Eigen::Vector3d target(14.0, 6.0, 0.8);
+  GazeCommandOptions options;
+  options.trajectory_path = folder / "traj.txt";
+  options.thumbnails = folder / "thumbs";
+  options.thumbnail_format = "png";
+  WriteWalkWithFixation(options.trajectory_path, target);
+  // (The command would refuse --thumbnails without the VIDEO; the pipeline
+  // names the thumbnails all the same.)
+  const StatusOr<GazeFixations> found = FindGazeFixations(options);
+  ASSERT_TRUE(found.ok()) << found.status().ToString();
+  ASSERT_EQ(found->result.fixations.size(), 1u);
+  const FixationResult::Fixation& fixation = found->result.fixations[0];
+  EXPECT_NEAR(fixation.start_s, 8.0, 0.1);
+  EXPECT_NEAR(fixation.end_s, 11.0, 0.1);
+  EXPECT_LT((fixation.point_in_world - target).norm(), 0.01);
+  EXPECT_NEAR(static_cast<double>(fixation.frames.front()), 240.0, 3.0);
+  // One thumbnail, of a frame inside the fixation, named by its index.
+  ASSERT_EQ(found->requests.size(), 1u);
+  EXPECT_EQ(found->requests[0].path,
+            (std::filesystem::path(folder / "thumbs") / "fixation_000.png").string());
+  EXPECT_GT(found->requests[0].timestamp_s, fixation.start_s);
+  EXPECT_LT(found->requests[0].timestamp_s, fixation.end_s);
+  // Nothing is written by the pipeline itself.
+  EXPECT_FALSE(std::filesystem::exists(folder / "thumbs"));
+}
+
+TEST(GazePipelineTest, ResultsAreWrittenAsTheCommandWritesThem) {
+  TemporaryFolder folder;
+  GazeCommandOptions options;
+  options.trajectory_path = folder / "traj.txt";
+  options.output = folder / "fix.json";
+  WriteWalkWithFixation(options.trajectory_path, Eigen::Vector3d(14.0, 6.0, 0.8));
+  const StatusOr<GazeFixations> found = FindGazeFixations(options);
+  ASSERT_TRUE(found.ok()) << found.status().ToString();
+  ASSERT_TRUE(WriteGazeResults(options, *found).ok());
+  const StatusOr<FixationResult> read = ReadFixationJson(options.output);
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  ASSERT_EQ(read->fixations.size(), 1u);
+  EXPECT_EQ(read->fixations[0].frames, found->result.fixations[0].frames);
+}
+
+TEST(GazePipelineTest, BadCombinationsAreInvalidArguments) {
+  GazeCommandOptions options;
+  Status status = options.Validate();
+  EXPECT_EQ(status.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(status.message(), "give a VIDEO or --trajectory FILE");
+
+  options.trajectory_path = "traj.txt";
+  options.method = "flow";
+  EXPECT_EQ(options.Validate().message(), "--method flow needs the VIDEO");
+  options.method = "geometry";
+  options.save_trajectory = "saved.txt";
+  EXPECT_EQ(options.Validate().message(), "--save-trajectory needs a VIDEO and no --trajectory");
+  options.save_trajectory.clear();
+  options.thumbnails = "thumbs";
+  EXPECT_EQ(options.Validate().message(), "--thumbnails needs the VIDEO");
+  options.thumbnails.clear();
+  EXPECT_TRUE(options.Validate().ok());
+  options.gaze.window_step_s = 0.0;
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+}
+
+TEST(GazePipelineTest, OutputsInMissingFoldersOrOverDevicesAreRefused) {
+  TemporaryFolder folder;
+  GazeCommandOptions options;
+  options.output = folder / "no/such/fix.json";
+  Status status = CheckGazeOutputs(options);
+  EXPECT_EQ(status.code(), StatusCode::kNotFound);
+  EXPECT_EQ(status.message(), options.output + ": no such folder");
+  options.output = "/dev/null";
+  EXPECT_EQ(CheckGazeOutputs(options).message(), "/dev/null: not a regular file");
+  options.output.clear();
+  std::ofstream(folder / "file") << "x";
+  options.thumbnails = folder / "file";
+  EXPECT_EQ(CheckGazeOutputs(options).message(),
+            options.thumbnails + ": exists and is not a folder");
+  options.thumbnails = folder / "new";
+  EXPECT_TRUE(CheckGazeOutputs(options).ok());
+}
+
+TEST(GazePipelineTest, AMissingTrajectoryIsNotFoundOrDataLoss) {
+  TemporaryFolder folder;
+  GazeCommandOptions options;
+  options.trajectory_path = folder / "none.txt";
+  const StatusOr<GazeFixations> found = FindGazeFixations(options);
+  ASSERT_FALSE(found.ok());
+  EXPECT_NE(found.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(found.status().message().find("none.txt"), std::string::npos)
+      << found.status().message();
+}
+
+}  // namespace
+}  // namespace ego::cli
