@@ -5,12 +5,14 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "apps/egotask/activity_command.h"
 #include "apps/egotask/gaze_command.h"
 #include "datasets/task_results.h"
 #include "tests/cli_test_util.h"
@@ -135,6 +137,71 @@ TEST(GazePipelineTest, AMissingTrajectoryIsNotFoundOrDataLoss) {
   EXPECT_NE(found.status().code(), StatusCode::kInvalidArgument);
   EXPECT_NE(found.status().message().find("none.txt"), std::string::npos)
       << found.status().message();
+}
+
+// A TUM trajectory at 30 Hz: 8 s standing with the head turning slowly,
+// then 8 s walking along +x at 1.4 m/s with a step bob.
+void WriteStandThenWalk(const std::string& path) {
+  std::ofstream out(path);
+  out << "# timestamp tx ty tz qx qy qz qw\n";
+  for (int i = 0; i < 480; ++i) {
+    const double t = i / 30.0;
+    const double walked = std::max(0.0, t - 8.0);
+    const double bob = walked > 0.0 ? 0.03 * std::sin(2.0 * M_PI * 1.9 * walked) : 0.0;
+    const Eigen::Vector3d centre(1.4 * walked, 0.0, 1.6 + bob);
+    const double yaw = 10.0 * kDeg * std::sin(2.0 * M_PI * 0.2 * t);
+    const Eigen::Vector3d z(std::cos(yaw), std::sin(yaw), -0.1);
+    const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+    Eigen::Matrix3d rotation;
+    rotation << x, z.normalized().cross(x), z.normalized();
+    const Eigen::Quaterniond q(rotation);
+    char line[256];
+    std::snprintf(line, sizeof(line), "%.9f %.9f %.9f %.9f %.12f %.12f %.12f %.12f\n", t,
+                  centre.x(), centre.y(), centre.z(), q.x(), q.y(), q.z(), q.w());
+    out << line;
+  }
+}
+
+TEST(SegmentPipelineTest, StandingThenWalkingIsStationaryThenTransit) {
+  TemporaryFolder folder;
+  ActivityCommandOptions options;
+  options.task = ActivityTask::kSegment;
+  options.trajectory_path = folder / "traj.txt";
+  WriteStandThenWalk(options.trajectory_path);
+  ASSERT_TRUE(options.Validate().ok());
+  std::string model_path;
+  const StatusOr<ActivityModel> model = LoadActivityModel(options, &model_path);
+  ASSERT_TRUE(model.ok()) << model.status().ToString();
+  EXPECT_EQ(std::filesystem::path(model_path).filename(), "segment.json");
+  const StatusOr<ActivityClassification> classified =
+      ClassifyActivityInput(options, *model, model_path);
+  ASSERT_TRUE(classified.ok()) << classified.status().ToString();
+  const FrameClassification& result = classified->result;
+  ASSERT_EQ(result.frames.size(), 480u);
+  // Away from the change (and the windows that straddle it), every frame
+  // has the class of what the camera does.
+  for (int i = 30; i < 200; ++i) EXPECT_EQ(result.frames[i].label, "stationary") << i;
+  for (int i = 300; i < 450; ++i) EXPECT_EQ(result.frames[i].label, "transit") << i;
+  ASSERT_EQ(result.segments.size(), 2u);
+  // No plot asked for: no curves.
+  EXPECT_TRUE(classified->curves.empty());
+}
+
+TEST(SegmentPipelineTest, BadInputsAreStatusesWithTheirReason) {
+  TemporaryFolder folder;
+  ActivityCommandOptions options;
+  EXPECT_EQ(options.Validate().message(), "give a video (INPUT) or --trajectory FILE");
+  options.input = "video.mp4";
+  options.trajectory_path = "traj.txt";
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+  options.input.clear();
+  options.plot_path = "/dev/null";
+  EXPECT_EQ(options.Validate().message(), "--plot /dev/null: exists and is not a regular file");
+  options.plot_path.clear();
+  options.model_path = folder / "none.json";
+  std::string model_path;
+  EXPECT_FALSE(LoadActivityModel(options, &model_path).ok());
+  EXPECT_EQ(model_path, options.model_path);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/egotask/activity_command.h"
 #include "apps/egotask/cli_common.h"
 #include "apps/egotask/commands.h"
 #include "apps/egotask/task_runs.h"
@@ -101,172 +102,173 @@ Status PrintFrameClassification(const FrameClassification& result) {
   return Status::Ok();
 }
 
-int RunActivity(ActivityTask task, int argc, char** argv) {
-  const std::string command = ActivityTaskName(task);
-  const bool segment = task == ActivityTask::kSegment;
-  CLI::App app(segment ? "Labels every frame stationary or transit, from the egomotion (paper 5.1)"
-                       : "Labels every frame static or stairs (stair climbing), from the egomotion "
-                         "(paper 5.2)",
-               "egotask " + command);
-  AddCommonOptions(app);
-  std::string input, trajectory_path, output, model_path, plot_path, labels_path, save_path;
-  TrajectoryRunOptions run_options;
-  bool no_progress = false;
-  CLI::Option* input_option =
-      app.add_option("INPUT", input, "Video file, image folder, TUM or EuRoC sequence");
-  app.add_option("--trajectory", trajectory_path,
-                 "Use this trajectory (TUM, KITTI or EuRoC) instead of computing one")
-      ->excludes(input_option);
-  app.add_option("-o,--output", output,
-                 std::string("Result JSON (egotask.") + command + "/1); stdout when not given");
-  app.add_option("--model", model_path,
-                 "Model file from 'egotask train " + command + "' (default: models/" + command +
-                     ".json of the installation); a flow model takes its features from INPUT");
-  app.add_option("--plot", plot_path,
-                 std::string("Write a PNG timeline: the ") + (segment ? "X and Z" : "X and Y") +
-                     " translation curves coloured by the predicted class");
-  app.add_option("--labels", labels_path,
-                 "labels.json or CSV (start_s,end_s,label): the true classes under the plot");
-  app.add_option("--save-trajectory", save_path,
-                 "Also write the computed trajectory (TUM) and its summary");
-  AddTrajectoryRunOptions(app, &run_options);
-  app.add_flag("--no-progress", no_progress, "No progress line on stderr");
-  if (const int code = Parse(app, argc, argv); code >= 0) return code;
-  run_options.progress = !no_progress;
-  if (input.empty() == trajectory_path.empty()) {
-    return Fail(command, InvalidArgumentError("give a video (INPUT) or --trajectory FILE"));
-  }
-  for (const auto& [flag, path] : {std::pair<std::string, std::string>{"-o", output},
-                                   {"--plot", plot_path},
-                                   {"--save-trajectory", save_path}}) {
-    if (Status ok = CheckOutputPath(flag, path); !ok.ok()) return Fail(command, ok);
-  }
+// The input named in messages: --trajectory or INPUT.
+const std::string& InputName(const ActivityCommandOptions& options) {
+  return options.trajectory_path.empty() ? options.input : options.trajectory_path;
+}
 
-  if (model_path.empty()) {
-    StatusOr<std::string> found = DefaultModelPath(task);
-    if (!found.ok()) return Fail(command, found.status());
-    model_path = *found;
+// The trajectory of --trajectory, or computed from INPUT (kept for
+// --save-trajectory).
+StatusOr<Trajectory> ActivityTrajectory(const ActivityCommandOptions& options,
+                                        ActivityClassification* classification) {
+  if (!options.trajectory_path.empty()) return ReadTrajectoryWithSummary(options.trajectory_path);
+  TrajectoryRunOptions run_options = options.run;
+  run_options.progress_label = ActivityTaskName(options.task);
+  EGO_ASSIGN_OR_RETURN(TrajectoryRun run, ComputeTrajectory(options.input, run_options));
+  if (run.summary.partial && StopRequested()) {
+    return CancelledError("interrupted; no result written");
   }
-  StatusOr<ActivityModel> model = ReadActivityModel(model_path, task);
-  if (!model.ok()) return Fail(command, model.status());
-  EGO_LOG(kDebug) << "model " << model_path << " (" << FeatureKindName(model->feature_kind)
-                  << " features)";
+  if (!options.save_path.empty()) {
+    // Written with the result, once it is known: a failing command leaves no file.
+    run.summary.trajectory = options.save_path;
+    classification->save_trajectory = run.trajectory;
+    classification->save_summary = run.summary;
+  }
+  return std::move(run.trajectory);
+}
 
-  StopSignalScope stop_signals;
-  StatusOr<FeatureMatrix> features = InvalidArgumentError("no features");
-  std::vector<TimelineCurve> curves;
-  std::optional<Trajectory> save_trajectory;  // For --save-trajectory.
-  TrajectorySummary save_summary;
-  if (model->feature_kind == FeatureKind::kEgomotion) {
-    StatusOr<Trajectory> trajectory = InvalidArgumentError("no trajectory");
-    if (!trajectory_path.empty()) {
-      trajectory = ReadTrajectoryWithSummary(trajectory_path);
-    } else {
-      run_options.progress_label = command;
-      StatusOr<TrajectoryRun> run = ComputeTrajectory(input, run_options);
-      if (!run.ok()) return Fail(command, run.status());
-      if (run->summary.partial && StopRequested()) {
-        return Fail(command, CancelledError("interrupted; no result written"));
-      }
-      if (!save_path.empty()) {
-        // Written with the result, once it is known: a failing command
-        // leaves no file.
-        run->summary.trajectory = save_path;
-        save_trajectory = run->trajectory;
-        save_summary = run->summary;
-      }
-      trajectory = std::move(run->trajectory);
-    }
-    if (!trajectory.ok()) return Fail(command, trajectory.status());
-    features = ComputeModelFeatures(*model, *trajectory);
-    if (!features.ok()) {
-      return Fail(command, DataLossError((trajectory_path.empty() ? input : trajectory_path) +
-                                         ": " + features.status().message()));
-    }
-    if (!plot_path.empty()) {
-      StatusOr<LocalTranslationCurves> local =
-          ComputeLocalTranslationCurves(*trajectory, model->feature_options);
-      if (local.ok()) {
-        curves.push_back({"X (right), cumulative, in units of the video's scale", local->x});
-        if (segment) {
-          curves.push_back({"Z (forward), cumulative", local->z});
-        } else {
-          std::vector<double> up(local->y.size());
-          for (size_t i = 0; i < up.size(); ++i) up[i] = -local->y[i];
-          curves.push_back({"Y (up), cumulative", up});
-        }
-      }
-    }
+// The plot's curves of a trajectory: X, and Z (segment) or up (stairs).
+void AddTrajectoryCurves(const ActivityCommandOptions& options, const ActivityModel& model,
+                         const Trajectory& trajectory, std::vector<TimelineCurve>* curves) {
+  StatusOr<LocalTranslationCurves> local =
+      ComputeLocalTranslationCurves(trajectory, model.feature_options);
+  if (!local.ok()) return;
+  curves->push_back({"X (right), cumulative, in units of the video's scale", local->x});
+  if (options.task == ActivityTask::kSegment) {
+    curves->push_back({"Z (forward), cumulative", local->z});
   } else {
-    if (input.empty()) {
-      return Fail(command,
-                  InvalidArgumentError(model_path + " is a flow model: it needs the video (INPUT), "
-                                                    "not --trajectory"));
-    }
-    StatusOr<VideoCurves> video = ComputeVideoCurves(input, run_options.source);
-    if (!video.ok()) return Fail(command, video.status());
-    features = ComputeModelFeatures(*model, video->curves, video->width, video->height);
-    if (!features.ok()) return Fail(command, features.status());
-    if (!plot_path.empty()) {
-      std::vector<double> x, y;
-      for (int f = 0; f < video->curves.num_frames(); ++f) {
-        std::vector<double> xs = video->curves.x[f], ys = video->curves.y[f];
-        std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
-        std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
-        x.push_back(xs[xs.size() / 2]);
-        y.push_back(-ys[ys.size() / 2]);
-      }
-      curves.push_back({"median block displacement x, cumulative [px]", x});
-      curves.push_back({"median block displacement -y, cumulative [px]", y});
-    }
+    std::vector<double> up(local->y.size());
+    for (size_t i = 0; i < up.size(); ++i) up[i] = -local->y[i];
+    curves->push_back({"Y (up), cumulative", up});
   }
+}
 
-  ActivityPrediction prediction;
-  StatusOr<FrameClassification> result = ClassifyActivity(task, *model, *features, &prediction);
-  if (!result.ok())
-    return Fail(command,
-                Status(result.status().code(), model_path + ": " + result.status().message()));
+Status ComputeEgomotionModelFeatures(const ActivityCommandOptions& options,
+                                     const ActivityModel& model,
+                                     ActivityClassification* classification) {
+  EGO_ASSIGN_OR_RETURN(const Trajectory trajectory, ActivityTrajectory(options, classification));
+  StatusOr<FeatureMatrix> features = ComputeModelFeatures(model, trajectory);
+  if (!features.ok()) {
+    return DataLossError(InputName(options) + ": " + features.status().message());
+  }
+  classification->features = std::move(features).value();
+  if (!options.plot_path.empty()) {
+    AddTrajectoryCurves(options, model, trajectory, &classification->curves);
+  }
+  return Status::Ok();
+}
 
-  if (!plot_path.empty()) {
-    std::vector<int> truth;
-    if (!labels_path.empty()) {
-      StatusOr<std::vector<int>> classes =
-          ReadClassesAtTimestamps(labels_path, task, features->timestamps_s);
-      if (!classes.ok()) return Fail(command, classes.status());
-      truth = *classes;
-    }
-    const std::string title =
-        "egotask " + command + ": " +
-        fs::path(trajectory_path.empty() ? input : trajectory_path).filename().string() + " (" +
-        FeatureKindName(model->feature_kind) + " features)";
-    const Status written =
-        WritePng(plot_path, PlotActivityTimeline(features->timestamps_s, curves, prediction.labels,
-                                                 ActivityClassNames(task), title, truth));
-    if (!written.ok()) return Fail(command, written);
+// The plot's curves of the flow baseline: the median block displacements.
+void AddFlowCurves(const DisplacementCurves& curves, std::vector<TimelineCurve>* timeline) {
+  std::vector<double> x, y;
+  for (int f = 0; f < curves.num_frames(); ++f) {
+    std::vector<double> xs = curves.x[f], ys = curves.y[f];
+    std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
+    std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
+    x.push_back(xs[xs.size() / 2]);
+    y.push_back(-ys[ys.size() / 2]);
   }
-  if (save_trajectory.has_value()) {
-    Status written = WriteTumTrajectory(save_path, *save_trajectory);
-    if (written.ok()) {
-      written = WriteTrajectorySummaryJson(TrajectorySummaryPathFor(save_path), save_summary);
-    }
-    if (!written.ok()) return Fail(command, written);
+  timeline->push_back({"median block displacement x, cumulative [px]", x});
+  timeline->push_back({"median block displacement -y, cumulative [px]", y});
+}
+
+Status ComputeFlowModelFeatures(const ActivityCommandOptions& options, const ActivityModel& model,
+                                const std::string& model_path,
+                                ActivityClassification* classification) {
+  if (options.input.empty()) {
+    return InvalidArgumentError(model_path +
+                                " is a flow model: it needs the video (INPUT), not --trajectory");
   }
-  if (output.empty()) {
-    const Status printed = PrintFrameClassification(*result);
-    if (!printed.ok()) return Fail(command, printed);
-  } else {
-    const Status written = WriteFrameClassificationJson(output, *result);
-    if (!written.ok()) return Fail(command, written);
+  EGO_ASSIGN_OR_RETURN(const VideoCurves video,
+                       ComputeVideoCurves(options.input, options.run.source));
+  EGO_ASSIGN_OR_RETURN(classification->features,
+                       ComputeModelFeatures(model, video.curves, video.width, video.height));
+  if (!options.plot_path.empty()) AddFlowCurves(video.curves, &classification->curves);
+  return Status::Ok();
+}
+
+Status WriteActivityPlot(const ActivityCommandOptions& options, const ActivityModel& model,
+                         const ActivityClassification& classification) {
+  const std::vector<double>& timestamps = classification.features.timestamps_s;
+  std::vector<int> truth;
+  if (!options.labels_path.empty()) {
+    EGO_ASSIGN_OR_RETURN(truth,
+                         ReadClassesAtTimestamps(options.labels_path, options.task, timestamps));
   }
+  const std::string title = "egotask " + std::string(ActivityTaskName(options.task)) + ": " +
+                            fs::path(InputName(options)).filename().string() + " (" +
+                            FeatureKindName(model.feature_kind) + " features)";
+  return WritePng(
+      options.plot_path,
+      PlotActivityTimeline(timestamps, classification.curves, classification.prediction.labels,
+                           ActivityClassNames(options.task), title, truth));
+}
+
+// "N frames, M segments: stationary a%, transit b%".
+std::string ActivityBriefReport(ActivityTask task, const ActivityClassification& classification) {
+  const int frames = classification.features.num_frames();
   int class1 = 0;
-  for (int label : prediction.labels) class1 += label;
+  for (int label : classification.prediction.labels) class1 += label;
   const std::array<std::string, 2> names = ActivityClassNames(task);
   char line[300];
-  std::snprintf(line, sizeof(line), "%d frames, %zu segments: %s %.1f%%, %s %.1f%%",
-                features->num_frames(), result->segments.size(), names[0].c_str(),
-                100.0 * (features->num_frames() - class1) / std::max(1, features->num_frames()),
-                names[1].c_str(), 100.0 * class1 / std::max(1, features->num_frames()));
-  EGO_LOG(kInfo) << command << ": " << line;
+  std::snprintf(line, sizeof(line), "%d frames, %zu segments: %s %.1f%%, %s %.1f%%", frames,
+                classification.result.segments.size(), names[0].c_str(),
+                100.0 * (frames - class1) / std::max(1, frames), names[1].c_str(),
+                100.0 * class1 / std::max(1, frames));
+  return line;
+}
+
+void AddActivityOptions(CLI::App& app, ActivityCommandOptions* options) {
+  const std::string command = ActivityTaskName(options->task);
+  const bool segment = options->task == ActivityTask::kSegment;
+  CLI::Option* input_option =
+      app.add_option("INPUT", options->input, "Video file, image folder, TUM or EuRoC sequence");
+  app.add_option("--trajectory", options->trajectory_path,
+                 "Use this trajectory (TUM, KITTI or EuRoC) instead of computing one")
+      ->excludes(input_option);
+  app.add_option("-o,--output", options->output,
+                 std::string("Result JSON (egotask.") + command + "/1); stdout when not given");
+  app.add_option("--model", options->model_path,
+                 "Model file from 'egotask train " + command + "' (default: models/" + command +
+                     ".json of the installation); a flow model takes its features from INPUT");
+  app.add_option("--plot", options->plot_path,
+                 std::string("Write a PNG timeline: the ") + (segment ? "X and Z" : "X and Y") +
+                     " translation curves coloured by the predicted class");
+  app.add_option("--labels", options->labels_path,
+                 "labels.json or CSV (start_s,end_s,label): the true classes under the plot");
+  app.add_option("--save-trajectory", options->save_path,
+                 "Also write the computed trajectory (TUM) and its summary");
+  AddTrajectoryRunOptions(app, &options->run);
+}
+
+int RunActivity(ActivityTask task, int argc, char** argv) {
+  const std::string command = ActivityTaskName(task);
+  CLI::App app(task == ActivityTask::kSegment
+                   ? "Labels every frame stationary or transit, from the egomotion (paper 5.1)"
+                   : "Labels every frame static or stairs (stair climbing), from the egomotion "
+                     "(paper 5.2)",
+               "egotask " + command);
+  AddCommonOptions(app);
+  ActivityCommandOptions options;
+  options.task = task;
+  bool no_progress = false;
+  AddActivityOptions(app, &options);
+  app.add_flag("--no-progress", no_progress, "No progress line on stderr");
+  if (const int code = Parse(app, argc, argv); code >= 0) return code;
+  options.run.progress = !no_progress;
+  if (Status valid = options.Validate(); !valid.ok()) return Fail(command, valid);
+
+  std::string model_path;
+  StatusOr<ActivityModel> model = LoadActivityModel(options, &model_path);
+  if (!model.ok()) return Fail(command, model.status());
+  StopSignalScope stop_signals;
+  StatusOr<ActivityClassification> classification =
+      ClassifyActivityInput(options, *model, model_path);
+  if (!classification.ok()) return Fail(command, classification.status());
+  if (Status written = WriteActivityResults(options, *model, *classification); !written.ok()) {
+    return Fail(command, written);
+  }
+  EGO_LOG(kInfo) << command << ": " << ActivityBriefReport(task, *classification);
   return kExitOk;
 }
 
@@ -276,7 +278,258 @@ std::string JoinNumbers(const std::vector<double>& values) {
   return text;
 }
 
+// TASK, --data, -o and --features.
+void AddTrainIoOptions(CLI::App& app, TrainCommandOptions* options) {
+  app.add_option("TASK", options->task_name, "segment or stairs")
+      ->required()
+      ->check(CLI::IsMember({"segment", "stairs"}));
+  app.add_option("--data", options->data,
+                 "INPUT LABELS, repeated: INPUT a trajectory (.txt TUM/KITTI, .csv EuRoC) or a "
+                 "video (its egomotion is computed; flow features always need the video), "
+                 "LABELS a labels.json or a CSV of start_s,end_s,label")
+      ->type_size(2)
+      ->allow_extra_args(false)
+      ->required();
+  app.add_option("-o,--output", options->output, "Model file to write (JSON)")->required();
+  app.add_option("--features", options->kind_name,
+                 "egomotion, or flow (the Poleg et al. 2014 baseline)")
+      ->check(CLI::IsMember({"egomotion", "flow"}))
+      ->capture_default_str();
+}
+
+// The flags that are not options' fields: set into `options` by ApplyTrainFlags.
+struct TrainFlags {
+  bool no_rotation = false;
+  bool no_motion_gate = false;
+  bool edge_windows = false;
+  bool no_edge_windows = false;
+  bool no_level_gravity = false;
+};
+
+void AddTrainFeatureOptions(CLI::App& app, TrainCommandOptions* options, TrainFlags* flags) {
+  ActivityFeatureOptions& features = options->features;
+  app.add_option("--window", features.window_frames, "Accumulation window [frames]")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  app.add_option("--context", features.context_frames, "Second, longer window [frames]; 0: none")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  app.add_option("--min-scale", features.min_scale,
+                 "Floor of the per-video scale, in trajectory units a window (docs/activity.md)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  app.add_flag("--no-rotation", flags->no_rotation,
+               "Leave out the rotation-rate statistics (egomotion features)");
+  app.add_flag("--edge-windows", flags->edge_windows,
+               "Add the features of the windows that end and start at each frame (egomotion; "
+               "the default for stairs)");
+  app.add_flag("--no-edge-windows", flags->no_edge_windows, "Leave them out (stairs)");
+  app.add_flag("--no-level-gravity", flags->no_level_gravity,
+               "Gravity from the mean camera axis alone, not levelled with the motion (egomotion)");
+}
+
+void AddTrainModelOptions(CLI::App& app, TrainCommandOptions* options, TrainFlags* flags) {
+  ActivityTrainOptions& train = options->train;
+  app.add_option("--refine-boundaries", train.refinement.search_frames,
+                 "Stairs: move each change of label up to this many frames, to where the height "
+                 "curve bends; 0: off (egomotion features)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  app.add_option("--refine-fit", train.refinement.fit_frames,
+                 "Frames either side of a change fitted by the boundary refinement")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  app.add_flag("--no-motion-gate", flags->no_motion_gate,
+               "Stairs: no stationary/moving classifier (by default stairs needs motion)");
+  app.add_option("--sample-stride", train.sample_stride, "Train on every n-th frame")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("--folds", train.svm.folds, "Cross-validation folds (by video)")
+      ->check(CLI::Range(2, 100))
+      ->capture_default_str();
+  app.add_option("--c-grid", train.svm.c_grid, "Values of C to try")
+      ->expected(1, 50)
+      ->default_str(JoinNumbers(train.svm.c_grid));
+  app.add_option("--gamma-grid", train.svm.gamma_grid,
+                 "Values of gamma to try, times 1 / (number of features)")
+      ->expected(1, 50)
+      ->default_str(JoinNumbers(train.svm.gamma_grid));
+  app.add_option("--switch-probability", train.smoothing.switch_probability,
+                 "Smoothing: probability of a change of class from one frame to the next")
+      ->check(CLI::Range(1e-9, 0.5))
+      ->capture_default_str();
+}
+
+// The parsed names and flags into the options: task, kind, the motion gate,
+// edge windows and gravity.
+void ApplyTrainFlags(const TrainFlags& flags, TrainCommandOptions* options) {
+  options->run.progress = false;
+  options->features.rotation_features = !flags.no_rotation;
+  ParseActivityTask(options->task_name, &options->task);
+  ParseFeatureKind(options->kind_name, &options->kind);
+  const bool stairs = options->task == ActivityTask::kStairs;
+  options->train.motion_gate = stairs && !flags.no_motion_gate;
+  options->features.edge_windows = flags.edge_windows || (stairs && !flags.no_edge_windows);
+  options->features.level_gravity = !flags.no_level_gravity;
+  if (options->kind == FeatureKind::kFlow) {
+    // The baseline as published: no gate, no refinement on a height curve it does not have.
+    options->train.motion_gate = false;
+    options->train.refinement.search_frames = 0;
+  }
+}
+
+// The features of one --data INPUT: flow curves of a video, or egomotion
+// features of a trajectory file or a video's computed trajectory.
+StatusOr<FeatureMatrix> TrainingFeatures(const TrainCommandOptions& options,
+                                         const std::string& input) {
+  StatusOr<FeatureMatrix> features = InvalidArgumentError("no features");
+  if (options.kind == FeatureKind::kFlow) {
+    EGO_ASSIGN_OR_RETURN(const VideoCurves curves, ComputeVideoCurves(input, options.run.source));
+    features = ComputeFlowFeatures(curves.curves, curves.width, curves.height, options.features);
+  } else {
+    EGO_ASSIGN_OR_RETURN(const Trajectory trajectory,
+                         LooksLikeTrajectoryFile(input)
+                             ? ReadTrajectoryWithSummary(input)
+                             : LoadOrComputeTrajectory(input, "", options.run));
+    features = ComputeEgomotionFeatures(trajectory, options.features);
+  }
+  if (!features.ok()) return DataLossError(input + ": " + features.status().message());
+  return features;
+}
+
+// One --data pair: its features, classes and (for the motion gate) moving labels.
+StatusOr<LabelledFeatures> ReadLabelledInput(const TrainCommandOptions& options,
+                                             const std::string& input,
+                                             const std::string& labels_path,
+                                             nlohmann::json* sources) {
+  EGO_ASSIGN_OR_RETURN(FeatureMatrix features, TrainingFeatures(options, input));
+  LabelledFeatures video;
+  EGO_ASSIGN_OR_RETURN(video.classes,
+                       ReadClassesAtTimestamps(labels_path, options.task, features.timestamps_s));
+  int labelled = 0, class1 = 0;
+  for (int c : video.classes) {
+    labelled += c >= 0;
+    class1 += c == 1;
+  }
+  if (labelled == 0) {
+    return DataLossError(labels_path + ": no label at any frame time of " + input);
+  }
+  EGO_LOG(kInfo) << input << ": " << features.num_frames() << " frames, " << labelled
+                 << " labelled, " << class1 << " " << ActivityClassNames(options.task)[1];
+  sources->push_back({{"input", fs::path(input).filename().string()},
+                      {"labels", fs::path(labels_path).filename().string()},
+                      {"frames", labelled}});
+  if (options.train.motion_gate) {
+    // Moving = the transit class of segment (stairs count as transit).
+    StatusOr<std::vector<int>> moving =
+        ReadClassesAtTimestamps(labels_path, ActivityTask::kSegment, features.timestamps_s);
+    if (moving.ok()) {
+      video.moving = std::move(moving).value();
+    } else {
+      EGO_LOG(kWarning) << labels_path << ": no stationary/moving labels for the motion gate ("
+                        << moving.status().message() << ")";
+    }
+  }
+  video.features = std::move(features);
+  return video;
+}
+
 }  // namespace
+
+Status ActivityCommandOptions::Validate() const {
+  if (input.empty() == trajectory_path.empty()) {
+    return InvalidArgumentError("give a video (INPUT) or --trajectory FILE");
+  }
+  for (const auto& [flag, path] : {std::pair<std::string, std::string>{"-o", output},
+                                   {"--plot", plot_path},
+                                   {"--save-trajectory", save_path}}) {
+    EGO_RETURN_IF_ERROR(CheckOutputPath(flag, path));
+  }
+  return Status::Ok();
+}
+
+StatusOr<ActivityModel> LoadActivityModel(const ActivityCommandOptions& options,
+                                          std::string* model_path) {
+  *model_path = options.model_path;
+  if (model_path->empty()) {
+    EGO_ASSIGN_OR_RETURN(*model_path, DefaultModelPath(options.task));
+  }
+  EGO_ASSIGN_OR_RETURN(ActivityModel model, ReadActivityModel(*model_path, options.task));
+  EGO_LOG(kDebug) << "model " << *model_path << " (" << FeatureKindName(model.feature_kind)
+                  << " features)";
+  return model;
+}
+
+StatusOr<ActivityClassification> ClassifyActivityInput(const ActivityCommandOptions& options,
+                                                       const ActivityModel& model,
+                                                       const std::string& model_path) {
+  ActivityClassification classification;
+  EGO_RETURN_IF_ERROR(model.feature_kind == FeatureKind::kEgomotion
+                          ? ComputeEgomotionModelFeatures(options, model, &classification)
+                          : ComputeFlowModelFeatures(options, model, model_path, &classification));
+  StatusOr<FrameClassification> result =
+      ClassifyActivity(options.task, model, classification.features, &classification.prediction);
+  if (!result.ok()) {
+    return Status(result.status().code(), model_path + ": " + result.status().message());
+  }
+  classification.result = std::move(result).value();
+  return classification;
+}
+
+Status WriteActivityResults(const ActivityCommandOptions& options, const ActivityModel& model,
+                            const ActivityClassification& classification) {
+  if (!options.plot_path.empty()) {
+    EGO_RETURN_IF_ERROR(WriteActivityPlot(options, model, classification));
+  }
+  if (classification.save_trajectory.has_value()) {
+    EGO_RETURN_IF_ERROR(WriteTumTrajectory(options.save_path, *classification.save_trajectory));
+    EGO_RETURN_IF_ERROR(WriteTrajectorySummaryJson(TrajectorySummaryPathFor(options.save_path),
+                                                   classification.save_summary));
+  }
+  if (options.output.empty()) return PrintFrameClassification(classification.result);
+  return WriteFrameClassificationJson(options.output, classification.result);
+}
+
+Status TrainCommandOptions::Validate() const {
+  EGO_RETURN_IF_ERROR(CheckOutputPath("-o", output));
+  if (data.size() % 2 != 0) return InvalidArgumentError("--data takes pairs: INPUT LABELS");
+  std::string why;
+  if (!features.Check(&why)) return InvalidArgumentError(why);
+  if (!train.Check(&why)) return InvalidArgumentError(why);
+  return Status::Ok();
+}
+
+StatusOr<TrainingData> ReadTrainingData(const TrainCommandOptions& options) {
+  TrainingData data;
+  for (size_t k = 0; k + 1 < options.data.size(); k += 2) {
+    EGO_ASSIGN_OR_RETURN(
+        LabelledFeatures video,
+        ReadLabelledInput(options, options.data[k], options.data[k + 1], &data.sources));
+    data.videos.push_back(std::move(video));
+  }
+  return data;
+}
+
+StatusOr<TrainedModel> TrainModel(const TrainCommandOptions& options, const TrainingData& data) {
+  ActivityTrainOptions train_options = options.train;
+  if (train_options.motion_gate &&
+      std::none_of(data.videos.begin(), data.videos.end(),
+                   [](const LabelledFeatures& v) { return !v.moving.empty(); })) {
+    EGO_LOG(kWarning) << "train: no motion gate (no input has stationary/moving labels)";
+    train_options.motion_gate = false;
+  }
+  TrainedModel trained;
+  StatusOr<ActivityModel> model = TrainActivityModel(options.task, options.kind, options.features,
+                                                     data.videos, train_options, &trained.summary);
+  if (!model.ok()) return Status(StatusCode::kDataLoss, model.status().message());
+  trained.model = std::move(model).value();
+  trained.model.training["data"] = data.sources;
+  for (const SvmGridPoint& point : trained.summary.grid) {
+    EGO_LOG(kDebug) << "C " << point.c << " gamma " << point.gamma << ": accuracy "
+                    << point.accuracy << ", balanced " << point.balanced_accuracy;
+  }
+  return trained;
+}
 
 int RunSegment(int argc, char** argv) { return RunActivity(ActivityTask::kSegment, argc, argv); }
 int RunStairs(int argc, char** argv) { return RunActivity(ActivityTask::kStairs, argc, argv); }
@@ -288,181 +541,33 @@ int RunTrain(int argc, char** argv) {
       "cross-validated accuracy",
       "egotask train");
   AddCommonOptions(app);
-  std::string task_name, kind_name = "egomotion", output;
-  std::vector<std::string> data;
-  ActivityFeatureOptions feature_options;
-  ActivityTrainOptions train_options;
-  TrajectoryRunOptions run_options;
-  bool no_rotation = false, no_motion_gate = false;
-  app.add_option("TASK", task_name, "segment or stairs")
-      ->required()
-      ->check(CLI::IsMember({"segment", "stairs"}));
-  app.add_option("--data", data,
-                 "INPUT LABELS, repeated: INPUT a trajectory (.txt TUM/KITTI, .csv EuRoC) or a "
-                 "video (its egomotion is computed; flow features always need the video), "
-                 "LABELS a labels.json or a CSV of start_s,end_s,label")
-      ->type_size(2)
-      ->allow_extra_args(false)
-      ->required();
-  app.add_option("-o,--output", output, "Model file to write (JSON)")->required();
-  app.add_option("--features", kind_name, "egomotion, or flow (the Poleg et al. 2014 baseline)")
-      ->check(CLI::IsMember({"egomotion", "flow"}))
-      ->capture_default_str();
-  app.add_option("--window", feature_options.window_frames, "Accumulation window [frames]")
-      ->check(CLI::Range(2, 1000))
-      ->capture_default_str();
-  app.add_option("--context", feature_options.context_frames,
-                 "Second, longer window [frames]; 0: none")
-      ->check(CLI::Range(0, 10000))
-      ->capture_default_str();
-  app.add_option("--min-scale", feature_options.min_scale,
-                 "Floor of the per-video scale, in trajectory units a window (docs/activity.md)")
-      ->check(CLI::Range(0.0, 1e6))
-      ->capture_default_str();
-  app.add_flag("--no-rotation", no_rotation,
-               "Leave out the rotation-rate statistics (egomotion features)");
-  bool edge_windows = false, no_edge_windows = false, no_level_gravity = false;
-  app.add_flag("--edge-windows", edge_windows,
-               "Add the features of the windows that end and start at each frame (egomotion; "
-               "the default for stairs)");
-  app.add_flag("--no-edge-windows", no_edge_windows, "Leave them out (stairs)");
-  app.add_flag("--no-level-gravity", no_level_gravity,
-               "Gravity from the mean camera axis alone, not levelled with the motion (egomotion)");
-  app.add_option("--refine-boundaries", train_options.refinement.search_frames,
-                 "Stairs: move each change of label up to this many frames, to where the height "
-                 "curve bends; 0: off (egomotion features)")
-      ->check(CLI::Range(0, 1000))
-      ->capture_default_str();
-  app.add_option("--refine-fit", train_options.refinement.fit_frames,
-                 "Frames either side of a change fitted by the boundary refinement")
-      ->check(CLI::Range(2, 1000))
-      ->capture_default_str();
-  app.add_flag("--no-motion-gate", no_motion_gate,
-               "Stairs: no stationary/moving classifier (by default stairs needs motion)");
-  app.add_option("--sample-stride", train_options.sample_stride, "Train on every n-th frame")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  app.add_option("--folds", train_options.svm.folds, "Cross-validation folds (by video)")
-      ->check(CLI::Range(2, 100))
-      ->capture_default_str();
-  app.add_option("--c-grid", train_options.svm.c_grid, "Values of C to try")
-      ->expected(1, 50)
-      ->default_str(JoinNumbers(train_options.svm.c_grid));
-  app.add_option("--gamma-grid", train_options.svm.gamma_grid,
-                 "Values of gamma to try, times 1 / (number of features)")
-      ->expected(1, 50)
-      ->default_str(JoinNumbers(train_options.svm.gamma_grid));
-  app.add_option("--switch-probability", train_options.smoothing.switch_probability,
-                 "Smoothing: probability of a change of class from one frame to the next")
-      ->check(CLI::Range(1e-9, 0.5))
-      ->capture_default_str();
-  AddTrajectoryRunOptions(app, &run_options);
+  TrainCommandOptions options;
+  TrainFlags flags;
+  AddTrainIoOptions(app, &options);
+  AddTrainFeatureOptions(app, &options, &flags);
+  AddTrainModelOptions(app, &options, &flags);
+  AddTrajectoryRunOptions(app, &options.run);
   if (const int code = Parse(app, argc, argv); code >= 0) return code;
-  run_options.progress = false;
-  feature_options.rotation_features = !no_rotation;
-  ActivityTask task;
-  FeatureKind kind;
-  ParseActivityTask(task_name, &task);
-  ParseFeatureKind(kind_name, &kind);
-  train_options.motion_gate = task == ActivityTask::kStairs && !no_motion_gate;
-  feature_options.edge_windows =
-      edge_windows || (task == ActivityTask::kStairs && !no_edge_windows);
-  feature_options.level_gravity = !no_level_gravity;
-  if (kind == FeatureKind::kFlow) {
-    // The baseline as published: no gate, no refinement on a height curve it does not have.
-    train_options.motion_gate = false;
-    train_options.refinement.search_frames = 0;
-  }
-  if (Status ok = CheckOutputPath("-o", output); !ok.ok()) return Fail(kCommand, ok);
-  if (data.size() % 2 != 0) {
-    return Fail(kCommand, InvalidArgumentError("--data takes pairs: INPUT LABELS"));
-  }
-  std::string why;
-  if (!feature_options.Check(&why)) return Fail(kCommand, InvalidArgumentError(why));
-  if (!train_options.Check(&why)) return Fail(kCommand, InvalidArgumentError(why));
+  ApplyTrainFlags(flags, &options);
+  if (Status valid = options.Validate(); !valid.ok()) return Fail(kCommand, valid);
 
   StopSignalScope stop_signals;
-  std::vector<LabelledFeatures> videos;
-  nlohmann::json sources = nlohmann::json::array();
-  for (size_t k = 0; k < data.size(); k += 2) {
-    const std::string& input = data[k];
-    const std::string& labels_path = data[k + 1];
-    LabelledFeatures video;
-    StatusOr<FeatureMatrix> features = InvalidArgumentError("no features");
-    if (kind == FeatureKind::kFlow) {
-      StatusOr<VideoCurves> curves = ComputeVideoCurves(input, run_options.source);
-      if (!curves.ok()) return Fail(kCommand, curves.status());
-      features =
-          ComputeFlowFeatures(curves->curves, curves->width, curves->height, feature_options);
-    } else {
-      StatusOr<Trajectory> trajectory = LooksLikeTrajectoryFile(input)
-                                            ? ReadTrajectoryWithSummary(input)
-                                            : LoadOrComputeTrajectory(input, "", run_options);
-      if (!trajectory.ok()) return Fail(kCommand, trajectory.status());
-      features = ComputeEgomotionFeatures(*trajectory, feature_options);
-    }
-    if (!features.ok()) {
-      return Fail(kCommand, DataLossError(input + ": " + features.status().message()));
-    }
-    StatusOr<std::vector<int>> classes =
-        ReadClassesAtTimestamps(labels_path, task, features->timestamps_s);
-    if (!classes.ok()) return Fail(kCommand, classes.status());
-    int labelled = 0, class1 = 0;
-    for (int c : *classes) {
-      labelled += c >= 0;
-      class1 += c == 1;
-    }
-    if (labelled == 0) {
-      return Fail(kCommand,
-                  DataLossError(labels_path + ": no label at any frame time of " + input));
-    }
-    EGO_LOG(kInfo) << input << ": " << features->num_frames() << " frames, " << labelled
-                   << " labelled, " << class1 << " " << ActivityClassNames(task)[1];
-    sources.push_back({{"input", fs::path(input).filename().string()},
-                       {"labels", fs::path(labels_path).filename().string()},
-                       {"frames", labelled}});
-    if (train_options.motion_gate) {
-      // Moving = the transit class of segment (stairs count as transit).
-      StatusOr<std::vector<int>> moving =
-          ReadClassesAtTimestamps(labels_path, ActivityTask::kSegment, features->timestamps_s);
-      if (moving.ok()) {
-        video.moving = std::move(moving).value();
-      } else {
-        EGO_LOG(kWarning) << labels_path << ": no stationary/moving labels for the motion gate ("
-                          << moving.status().message() << ")";
-      }
-    }
-    video.features = std::move(features).value();
-    video.classes = std::move(classes).value();
-    videos.push_back(std::move(video));
-  }
-  if (train_options.motion_gate &&
-      std::none_of(videos.begin(), videos.end(),
-                   [](const LabelledFeatures& v) { return !v.moving.empty(); })) {
-    EGO_LOG(kWarning) << "train: no motion gate (no input has stationary/moving labels)";
-    train_options.motion_gate = false;
-  }
-
-  SvmTrainSummary summary;
-  StatusOr<ActivityModel> model =
-      TrainActivityModel(task, kind, feature_options, videos, train_options, &summary);
-  if (!model.ok()) {
-    return Fail(kCommand, Status(StatusCode::kDataLoss, model.status().message()));
-  }
-  model->training["data"] = sources;
-  for (const SvmGridPoint& point : summary.grid) {
-    EGO_LOG(kDebug) << "C " << point.c << " gamma " << point.gamma << ": accuracy "
-                    << point.accuracy << ", balanced " << point.balanced_accuracy;
-  }
-  const Status written = WriteActivityModel(output, *model);
+  StatusOr<TrainingData> data = ReadTrainingData(options);
+  if (!data.ok()) return Fail(kCommand, data.status());
+  StatusOr<TrainedModel> trained = TrainModel(options, *data);
+  if (!trained.ok()) return Fail(kCommand, trained.status());
+  const Status written = WriteActivityModel(options.output, trained->model);
   if (!written.ok()) return Fail(kCommand, written);
+  const SvmTrainSummary& summary = trained->summary;
   std::printf(
       "%s %s model: cross-validated accuracy %.4f (balanced %.4f), %d-fold%s, C %g, gamma %g; "
       "%d samples (%d %s) from %zu inputs; %d support vectors; written to %s\n",
-      task_name.c_str(), kind_name.c_str(), summary.best.accuracy, summary.best.balanced_accuracy,
-      summary.folds, summary.grouped_folds ? " by video" : " (contiguous blocks)", summary.best.c,
+      options.task_name.c_str(), options.kind_name.c_str(), summary.best.accuracy,
+      summary.best.balanced_accuracy, summary.folds,
+      summary.grouped_folds ? " by video" : " (contiguous blocks)", summary.best.c,
       summary.best.gamma, summary.samples, summary.samples_class1,
-      ActivityClassNames(task)[1].c_str(), videos.size(), summary.support_vectors, output.c_str());
+      ActivityClassNames(options.task)[1].c_str(), data->videos.size(), summary.support_vectors,
+      options.output.c_str());
   return kExitOk;
 }
 
