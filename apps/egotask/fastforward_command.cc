@@ -14,6 +14,7 @@
 
 #include "apps/egotask/cli_common.h"
 #include "apps/egotask/commands.h"
+#include "apps/egotask/fastforward_command.h"
 #include "apps/egotask/progress.h"
 #include "apps/egotask/task_runs.h"
 #include "apps/egotask/trajectory_run.h"
@@ -57,7 +58,278 @@ nlohmann::json ToJson(const FastForwardSummary& s) {
           {"solve_time_s", s.solve_time_s}};
 }
 
+// The source size, rate and camera of the input.
+Status ProbeInput(const FastForwardCommandOptions& options, FastForwardSelection* selection) {
+  FrameSourceOptions probe_options;
+  EGO_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> probe,
+                       OpenFrameSource(options.input, probe_options));
+  selection->info = probe->info();
+  probe.reset();
+  EGO_ASSIGN_OR_RETURN(
+      selection->camera,
+      ChooseCamera(options.run, options.input, selection->info.width, selection->info.height));
+  return Status::Ok();
+}
+
+// The rotation of each selected frame, in order.
+std::vector<SO3d> SelectedRotations(const FastForwardSelection& selection) {
+  const FastForwardInput& graph = selection.graph_input;
+  std::vector<SO3d> rotations;
+  for (size_t k = 0, p = 0; k < graph.frame_indices.size() && p < selection.selected.size(); ++k) {
+    if (graph.frame_indices[k] == selection.selected[p]) {
+      rotations.push_back(graph.world_from_cam[k].rotation());
+      ++p;
+    }
+  }
+  return rotations;
+}
+
+nlohmann::json SummaryJson(const FastForwardCommandOptions& options,
+                           const FastForwardSelection& selection, const EncodedVideo& encoded) {
+  nlohmann::json document = {{"format", "egotask.fastforward_summary/1"},
+                             {"input", options.input},
+                             {"requested_speedup", options.selection.speedup},
+                             {"selection", ToJson(selection.summary)},
+                             {"source_frames", selection.source_frames},
+                             {"frames_written", encoded.frames_written},
+                             {"encode_time_s", encoded.encode_s}};
+  if (!options.output.empty()) {
+    document["output"] = options.output;
+    document["codec"] = encoded.codec_name;
+    document["stabilized"] = options.stabilize;
+    document["image_shakiness"] = {{"pairs", encoded.image_shakiness.pairs},
+                                   {"failed", encoded.image_shakiness.failed},
+                                   {"mean", encoded.image_shakiness.mean},
+                                   {"p95", encoded.image_shakiness.p95}};
+  }
+  return document;
+}
+
+// INPUT, --speedup, --method, --trajectory, -o, --frames and --summary.
+void AddIoOptions(CLI::App& app, FastForwardCommandOptions* options) {
+  app.add_option("INPUT", options->input, "Video file, image folder, TUM or EuRoC sequence")
+      ->required();
+  app.add_option("--speedup", options->selection.speedup, "Source frames an output frame (> 1)")
+      ->capture_default_str();
+  app.add_option("--method", options->method_name, "egosampling, hyperlapse or uniform")
+      ->capture_default_str();
+  app.add_option("--trajectory", options->trajectory_path,
+                 "Trajectory of the video (TUM, KITTI, EuRoC); default: computed from the video");
+  app.add_option("-o,--output", options->output, "Output video (.mp4, .mkv, .avi)");
+  app.add_option("--frames", options->frames_path, "Selected frames JSON (egotask.fastforward/1)");
+  app.add_option("--summary", options->summary_path,
+                 "Summary JSON: selection, timing, image shakiness of the output");
+}
+
+void AddSelectionOptions(CLI::App& app, FastForwardCommandOptions* options) {
+  EgoSamplingOptions& egosampling = options->selection.egosampling;
+  app.add_flag("--first-order", options->first_order,
+               "EgoSampling: shortest path without the epipole-change term");
+  app.add_option("--shakiness-weight", egosampling.shakiness_weight,
+                 "EgoSampling λ_s (epipole change; first order: epipole distance)")
+      ->capture_default_str();
+  app.add_option("--velocity-weight", egosampling.velocity_weight,
+                 "EgoSampling λ_v (step vs speed-up)")
+      ->capture_default_str();
+  app.add_option("--appearance-weight", egosampling.appearance_weight,
+                 "EgoSampling λ_a (colour histogram distance)")
+      ->capture_default_str();
+  app.add_option("--forwardness-weight", egosampling.forwardness_weight,
+                 "EgoSampling λ_f (epipole distance from the centre, second order)")
+      ->capture_default_str();
+  app.add_option(
+         "--rotation-weight", egosampling.rotation_weight,
+         "EgoSampling λ_r (rotation angle between the two frames / half-diagonal field of view)")
+      ->capture_default_str();
+  app.add_option("--speed-tolerance", egosampling.speed_tolerance,
+                 "EgoSampling: achieved speed-up within this fraction of the request (a cost "
+                 "added to every edge is searched; 0: off)")
+      ->capture_default_str();
+  app.add_option("--max-skip-factor", egosampling.max_skip_factor,
+                 "EgoSampling: longest step, in speed-ups (tau = factor x speed-up)")
+      ->capture_default_str();
+  app.add_option("--window", options->selection.hyperlapse.window,
+                 "Hyperlapse: longest step [frames] (at least 2x the speed-up is used)")
+      ->capture_default_str();
+  app.add_option("--endpoint-frames", options->selection.endpoint_frames,
+                 "First/last frames the path may start/end at (0: the speed-up)")
+      ->capture_default_str();
+}
+
+void AddOutputVideoOptions(CLI::App& app, FastForwardCommandOptions* options) {
+  app.add_flag("--stabilize", options->stabilize,
+               "Rotation-only warp into a virtual camera following the smoothed rotation");
+  app.add_option("--smooth-sigma", options->stabilizer.smoothing_sigma,
+                 "Smoothing of the virtual camera's rotation [output frames]")
+      ->capture_default_str();
+  app.add_option("--crop", options->stabilizer.crop, "Stabilised field / source field, (0, 1]")
+      ->capture_default_str();
+  app.add_option("--size", options->size_text,
+                 "Output size WxH, both even (default: source or crop)");
+  app.add_option("--bitrate", options->bitrate_kbps,
+                 "Target bit rate [kbit/s]; 0: quality-based (--crf)")
+      ->capture_default_str();
+  app.add_option("--crf", options->writer.crf, "libx264 constant rate factor, 0-51")
+      ->capture_default_str();
+  app.add_option("--codec", options->writer.codec, "Encoder (default: libx264, h264, mpeg4)");
+  app.add_option("--output-fps", options->output_fps,
+                 "Frame rate of the output [Hz] (default: the source's)");
+}
+
+// "egotask fastforward: <message>" and the usage exit code: the errors of
+// flags found after parsing.
+int UsageError(const Status& status) {
+  std::fprintf(stderr, "egotask %s: %s\n", kCommand, status.message().c_str());
+  return kExitUsage;
+}
+
 }  // namespace
+
+void ResolveFastForwardOptions(FastForwardCommandOptions* options) {
+  if (const std::optional<FastForwardMethod> method =
+          ParseFastForwardMethod(options->method_name)) {
+    options->selection.method = *method;
+  }
+  options->selection.egosampling.second_order = !options->first_order;
+  int width = 0;
+  int height = 0;
+  if (!options->size_text.empty() && ParseSize(options->size_text, &width, &height)) {
+    options->out_width = width;
+    options->out_height = height;
+  }
+  if (options->stabilize) {
+    options->stabilizer.output_width = options->out_width;
+    options->stabilizer.output_height = options->out_height;
+  }
+}
+
+Status FastForwardCommandOptions::Validate() const {
+  if (!ParseFastForwardMethod(method_name)) {
+    return InvalidArgumentError("--method must be egosampling, hyperlapse or uniform, not '" +
+                                method_name + "'");
+  }
+  if (!(selection.speedup > 1.0)) return InvalidArgumentError("--speedup must be more than 1");
+  std::string why;
+  if (!selection.Check(&why)) return InvalidArgumentError(why);
+  if (output.empty() && frames_path.empty()) {
+    return InvalidArgumentError("give -o VIDEO and/or --frames FILE");
+  }
+  int width = 0;
+  int height = 0;
+  if (!size_text.empty() && !ParseSize(size_text, &width, &height)) {
+    return InvalidArgumentError("--size must be WxH with even sizes from 2 to 8192, not '" +
+                                size_text + "'");
+  }
+  if (!(bitrate_kbps >= 0.0) || !(output_fps >= 0.0)) {
+    return InvalidArgumentError("--bitrate and --output-fps must be >= 0");
+  }
+  if (stabilize && !stabilizer.Check(&why)) return InvalidArgumentError(why);
+  return Status::Ok();
+}
+
+StatusOr<FastForwardSelection> SelectFastForwardFrames(const FastForwardCommandOptions& options) {
+  FastForwardSelection selection;
+  EGO_RETURN_IF_ERROR(ProbeInput(options, &selection));
+  EGO_ASSIGN_OR_RETURN(const Trajectory trajectory,
+                       options.trajectory_path.empty()
+                           ? LoadOrComputeTrajectory(options.input, "", options.run)
+                           : ReadTrajectoryWithSummary(options.trajectory_path));
+  if (StopRequested()) return CancelledError("stopped");
+
+  const bool histograms = options.selection.method == FastForwardMethod::kEgoSampling &&
+                          options.selection.egosampling.appearance_weight > 0;
+  EGO_ASSIGN_OR_RETURN(const std::vector<DecodedFrameInfo> scanned,
+                       ScanVideo(options.input, histograms, options.show_progress));
+  selection.source_frames = scanned.size();
+  const FrameSourceInfo& info = selection.info;
+  selection.source_fps = info.fps > 0.0 ? info.fps : options.run.source.fps;
+  EGO_ASSIGN_OR_RETURN(selection.graph_input,
+                       MatchPosesToFrames(trajectory, scanned, selection.source_fps, histograms));
+  const Eigen::VectorXd params = selection.camera->params();
+  selection.graph_input.geometry = {info.width, info.height, params[0], params[1]};
+  EGO_ASSIGN_OR_RETURN(selection.selected,
+                       SelectFrames(selection.graph_input, options.selection, &selection.summary));
+  EGO_LOG(kInfo) << selection.summary.BriefReport();
+  return selection;
+}
+
+StatusOr<std::optional<RotationStabilizer>> CreateStabilizer(
+    const FastForwardCommandOptions& options, const FastForwardSelection& selection) {
+  std::optional<RotationStabilizer> stabilizer;
+  if (options.stabilize) {
+    EGO_ASSIGN_OR_RETURN(stabilizer,
+                         RotationStabilizer::Create(*selection.camera, SelectedRotations(selection),
+                                                    options.stabilizer));
+  }
+  return stabilizer;
+}
+
+VideoWriterOptions OutputWriterOptions(const FastForwardCommandOptions& options,
+                                       const FastForwardSelection& selection,
+                                       const std::optional<RotationStabilizer>& stabilizer) {
+  VideoWriterOptions writer = options.writer;
+  const FrameSourceInfo& info = selection.info;
+  writer.width =
+      stabilizer ? stabilizer->width() : (options.out_width > 0 ? options.out_width : info.width);
+  writer.height = stabilizer ? stabilizer->height()
+                             : (options.out_height > 0 ? options.out_height : info.height);
+  // 4:2:0 needs even sizes: drop a last odd row or column of the source.
+  writer.width -= writer.width % 2;
+  writer.height -= writer.height % 2;
+  writer.fps = options.output_fps > 0.0
+                   ? options.output_fps
+                   : (selection.source_fps > 0.0 ? selection.source_fps : 30.0);
+  writer.bit_rate = static_cast<int64_t>(std::llround(options.bitrate_kbps * 1000.0));
+  return writer;
+}
+
+StatusOr<EncodedVideo> EncodeFastForward(const FastForwardCommandOptions& options,
+                                         const FastForwardSelection& selection,
+                                         const std::optional<RotationStabilizer>& stabilizer,
+                                         const VideoWriterOptions& writer_options) {
+  EGO_ASSIGN_OR_RETURN(std::unique_ptr<VideoWriter> writer,
+                       VideoWriter::Open(options.output, writer_options));
+  const bool measure = !options.summary_path.empty();
+  ImageShakinessMeter meter;
+  const auto prepare = [&](size_t k, cv::Mat* image) {
+    if (stabilizer) {
+      *image = stabilizer->Warp(k, *image);
+    } else if (image->cols != writer_options.width || image->rows != writer_options.height) {
+      if (options.out_width > 0) {
+        cv::resize(*image, *image, cv::Size(writer_options.width, writer_options.height), 0, 0,
+                   cv::INTER_AREA);
+      } else {
+        *image = (*image)(cv::Rect(0, 0, writer_options.width, writer_options.height)).clone();
+      }
+    }
+    if (measure) meter.Add(*image);
+    return Status::Ok();
+  };
+  EncodedVideo encoded;
+  EGO_RETURN_IF_ERROR(EncodeSelectedFrames(options.input, selection.selected, prepare,
+                                           options.show_progress, writer.get(), &encoded.encode_s));
+  encoded.frames_written = static_cast<int64_t>(selection.selected.size());
+  EGO_RETURN_IF_ERROR(writer->Close());
+  encoded.codec_name = writer->codec_name();
+  encoded.image_shakiness = meter.Stats();
+  return encoded;
+}
+
+Status WriteFastForwardResults(const FastForwardCommandOptions& options,
+                               const FastForwardSelection& selection, const EncodedVideo& encoded) {
+  if (!options.frames_path.empty()) {
+    FastForwardResult result;
+    result.speedup = options.selection.speedup;
+    result.method = FastForwardMethodName(options.selection.method);
+    result.selected_frames = selection.selected;
+    EGO_RETURN_IF_ERROR(WriteFastForwardJson(options.frames_path, result));
+  }
+  if (!options.summary_path.empty()) {
+    EGO_RETURN_IF_ERROR(WriteFileAtomically(
+        options.summary_path, SummaryJson(options, selection, encoded).dump(2) + "\n"));
+  }
+  return Status::Ok();
+}
 
 int RunFastForward(int argc, char** argv) {
   CLI::App app(
@@ -65,233 +337,39 @@ int RunFastForward(int argc, char** argv) {
       "path over a frame graph with egomotion costs) or hyperlapse, encoded as H.264 MP4",
       "egotask fastforward");
   AddCommonOptions(app);
-  std::string input;
-  std::string output;
-  std::string frames_path;
-  std::string trajectory_path;
-  std::string summary_path;
-  std::string method_name = "egosampling";
-  std::string size_text;
-  FastForwardOptions options;
-  StabilizerOptions stabilizer_options;
-  VideoWriterOptions writer_options;
-  TrajectoryRunOptions run_options;
-  double bitrate_kbps = 0.0;
-  double output_fps = 0.0;
-  bool stabilize = false;
-  bool first_order = false;
+  FastForwardCommandOptions options;
   bool no_progress = false;
-  app.add_option("INPUT", input, "Video file, image folder, TUM or EuRoC sequence")->required();
-  app.add_option("--speedup", options.speedup, "Source frames an output frame (> 1)")
-      ->capture_default_str();
-  app.add_option("--method", method_name, "egosampling, hyperlapse or uniform")
-      ->capture_default_str();
-  app.add_option("--trajectory", trajectory_path,
-                 "Trajectory of the video (TUM, KITTI, EuRoC); default: computed from the video");
-  app.add_option("-o,--output", output, "Output video (.mp4, .mkv, .avi)");
-  app.add_option("--frames", frames_path, "Selected frames JSON (egotask.fastforward/1)");
-  app.add_option("--summary", summary_path,
-                 "Summary JSON: selection, timing, image shakiness of the output");
-  app.add_flag("--first-order", first_order,
-               "EgoSampling: shortest path without the epipole-change term");
-  app.add_option("--shakiness-weight", options.egosampling.shakiness_weight,
-                 "EgoSampling λ_s (epipole change; first order: epipole distance)")
-      ->capture_default_str();
-  app.add_option("--velocity-weight", options.egosampling.velocity_weight,
-                 "EgoSampling λ_v (step vs speed-up)")
-      ->capture_default_str();
-  app.add_option("--appearance-weight", options.egosampling.appearance_weight,
-                 "EgoSampling λ_a (colour histogram distance)")
-      ->capture_default_str();
-  app.add_option("--forwardness-weight", options.egosampling.forwardness_weight,
-                 "EgoSampling λ_f (epipole distance from the centre, second order)")
-      ->capture_default_str();
-  app.add_option(
-         "--rotation-weight", options.egosampling.rotation_weight,
-         "EgoSampling λ_r (rotation angle between the two frames / half-diagonal field of view)")
-      ->capture_default_str();
-  app.add_option("--speed-tolerance", options.egosampling.speed_tolerance,
-                 "EgoSampling: achieved speed-up within this fraction of the request (a cost "
-                 "added to every edge is searched; 0: off)")
-      ->capture_default_str();
-  app.add_option("--max-skip-factor", options.egosampling.max_skip_factor,
-                 "EgoSampling: longest step, in speed-ups (tau = factor x speed-up)")
-      ->capture_default_str();
-  app.add_option("--window", options.hyperlapse.window,
-                 "Hyperlapse: longest step [frames] (at least 2x the speed-up is used)")
-      ->capture_default_str();
-  app.add_option("--endpoint-frames", options.endpoint_frames,
-                 "First/last frames the path may start/end at (0: the speed-up)")
-      ->capture_default_str();
-  app.add_flag("--stabilize", stabilize,
-               "Rotation-only warp into a virtual camera following the smoothed rotation");
-  app.add_option("--smooth-sigma", stabilizer_options.smoothing_sigma,
-                 "Smoothing of the virtual camera's rotation [output frames]")
-      ->capture_default_str();
-  app.add_option("--crop", stabilizer_options.crop, "Stabilised field / source field, (0, 1]")
-      ->capture_default_str();
-  app.add_option("--size", size_text, "Output size WxH, both even (default: source or crop)");
-  app.add_option("--bitrate", bitrate_kbps, "Target bit rate [kbit/s]; 0: quality-based (--crf)")
-      ->capture_default_str();
-  app.add_option("--crf", writer_options.crf, "libx264 constant rate factor, 0-51")
-      ->capture_default_str();
-  app.add_option("--codec", writer_options.codec, "Encoder (default: libx264, h264, mpeg4)");
-  app.add_option("--output-fps", output_fps,
-                 "Frame rate of the output [Hz] (default: the source's)");
-  AddTrajectoryRunOptions(app, &run_options);
+  AddIoOptions(app, &options);
+  AddSelectionOptions(app, &options);
+  AddOutputVideoOptions(app, &options);
+  AddTrajectoryRunOptions(app, &options.run);
   app.add_flag("--no-progress", no_progress, "No progress lines on stderr");
   if (const int code = Parse(app, argc, argv); code >= 0) return code;
-
-  const auto usage = [](const std::string& message) {
-    std::fprintf(stderr, "egotask %s: %s\n", kCommand, message.c_str());
-    return kExitUsage;
-  };
-  const std::optional<FastForwardMethod> method = ParseFastForwardMethod(method_name);
-  if (!method)
-    return usage("--method must be egosampling, hyperlapse or uniform, not '" + method_name + "'");
-  options.method = *method;
-  options.egosampling.second_order = !first_order;
-  if (!(options.speedup > 1.0)) return usage("--speedup must be more than 1");
-  std::string why;
-  if (!options.Check(&why)) return usage(why);
-  if (output.empty() && frames_path.empty()) return usage("give -o VIDEO and/or --frames FILE");
-  int out_width = 0;
-  int out_height = 0;
-  if (!size_text.empty() && !ParseSize(size_text, &out_width, &out_height)) {
-    return usage("--size must be WxH with even sizes from 2 to 8192, not '" + size_text + "'");
-  }
-  if (!(bitrate_kbps >= 0.0) || !(output_fps >= 0.0)) {
-    return usage("--bitrate and --output-fps must be >= 0");
-  }
-  if (stabilize) {
-    stabilizer_options.output_width = out_width;
-    stabilizer_options.output_height = out_height;
-    if (!stabilizer_options.Check(&why)) return usage(why);
-  }
-  run_options.progress = !no_progress;
-  const bool show_progress = !no_progress && GetLogLevel() <= LogLevel::kInfo;
+  ResolveFastForwardOptions(&options);
+  if (Status valid = options.Validate(); !valid.ok()) return UsageError(valid);
+  options.run.progress = !no_progress;
+  options.show_progress = !no_progress && GetLogLevel() <= LogLevel::kInfo;
 
   StopSignalScope stop_signals;
-  // The video's size, rate and camera.
-  FrameSourceOptions probe_options;
-  StatusOr<std::unique_ptr<FrameSource>> probe = OpenFrameSource(input, probe_options);
-  if (!probe.ok()) return Fail(kCommand, probe.status());
-  const FrameSourceInfo info = (*probe)->info();
-  probe->reset();
-  StatusOr<CameraModel> camera = ChooseCamera(run_options, input, info.width, info.height);
-  if (!camera.ok()) return Fail(kCommand, camera.status());
-
-  StatusOr<Trajectory> trajectory = trajectory_path.empty()
-                                        ? LoadOrComputeTrajectory(input, "", run_options)
-                                        : ReadTrajectoryWithSummary(trajectory_path);
-  if (!trajectory.ok()) return Fail(kCommand, trajectory.status());
-  if (StopRequested()) return Fail(kCommand, CancelledError("stopped"));
-
-  const bool histograms = options.method == FastForwardMethod::kEgoSampling &&
-                          options.egosampling.appearance_weight > 0;
-  StatusOr<std::vector<DecodedFrameInfo>> scanned = ScanVideo(input, histograms, show_progress);
-  if (!scanned.ok()) return Fail(kCommand, scanned.status());
-  const double source_fps = info.fps > 0.0 ? info.fps : run_options.source.fps;
-  StatusOr<FastForwardInput> graph_input =
-      MatchPosesToFrames(*trajectory, *scanned, source_fps, histograms);
-  if (!graph_input.ok()) return Fail(kCommand, graph_input.status());
-  const Eigen::VectorXd params = camera->params();
-  graph_input->geometry = {info.width, info.height, params[0], params[1]};
-
-  FastForwardSummary summary;
-  StatusOr<std::vector<int64_t>> selected = SelectFrames(*graph_input, options, &summary);
-  if (!selected.ok()) return Fail(kCommand, selected.status());
-  EGO_LOG(kInfo) << summary.BriefReport();
-
-  // Pass 2: decode again and encode the selected frames.
-  ImageShakinessStats image_shakiness;
-  int64_t frames_written = 0;
-  std::string codec_name;
-  double encode_s = 0.0;
-  if (!output.empty()) {
-    std::vector<SO3d> rotations;
-    for (size_t k = 0, p = 0; k < graph_input->frame_indices.size() && p < selected->size(); ++k) {
-      if (graph_input->frame_indices[k] == (*selected)[p]) {
-        rotations.push_back(graph_input->world_from_cam[k].rotation());
-        ++p;
-      }
-    }
-    std::optional<RotationStabilizer> stabilizer;
-    if (stabilize) {
-      StatusOr<RotationStabilizer> created =
-          RotationStabilizer::Create(*camera, rotations, stabilizer_options);
-      if (!created.ok()) return Fail(kCommand, created.status());
-      stabilizer = std::move(*created);
-    }
-    writer_options.width =
-        stabilizer ? stabilizer->width() : (out_width > 0 ? out_width : info.width);
-    writer_options.height =
-        stabilizer ? stabilizer->height() : (out_height > 0 ? out_height : info.height);
-    // 4:2:0 needs even sizes: drop a last odd row or column of the source.
-    writer_options.width -= writer_options.width % 2;
-    writer_options.height -= writer_options.height % 2;
-    writer_options.fps = output_fps > 0.0 ? output_fps : (source_fps > 0.0 ? source_fps : 30.0);
-    writer_options.bit_rate = static_cast<int64_t>(std::llround(bitrate_kbps * 1000.0));
-    if (!writer_options.Check(&why)) return usage(why);
-    StatusOr<std::unique_ptr<VideoWriter>> writer = VideoWriter::Open(output, writer_options);
-    if (!writer.ok()) return Fail(kCommand, writer.status());
-
-    const bool measure = !summary_path.empty();
-    ImageShakinessMeter meter;
-    const auto prepare = [&](size_t k, cv::Mat* image) {
-      if (stabilizer) {
-        *image = stabilizer->Warp(k, *image);
-      } else if (image->cols != writer_options.width || image->rows != writer_options.height) {
-        if (out_width > 0) {
-          cv::resize(*image, *image, cv::Size(writer_options.width, writer_options.height), 0, 0,
-                     cv::INTER_AREA);
-        } else {
-          *image = (*image)(cv::Rect(0, 0, writer_options.width, writer_options.height)).clone();
-        }
-      }
-      if (measure) meter.Add(*image);
-      return Status::Ok();
-    };
-    const Status encoded =
-        EncodeSelectedFrames(input, *selected, prepare, show_progress, writer->get(), &encode_s);
-    if (!encoded.ok()) return Fail(kCommand, encoded);
-    frames_written = static_cast<int64_t>(selected->size());
-    const Status closed = (*writer)->Close();
-    if (!closed.ok()) return Fail(kCommand, closed);
-    codec_name = (*writer)->codec_name();
-    image_shakiness = meter.Stats();
+  StatusOr<FastForwardSelection> selection = SelectFastForwardFrames(options);
+  if (!selection.ok()) return Fail(kCommand, selection.status());
+  EncodedVideo encoded;
+  if (!options.output.empty()) {
+    StatusOr<std::optional<RotationStabilizer>> stabilizer = CreateStabilizer(options, *selection);
+    if (!stabilizer.ok()) return Fail(kCommand, stabilizer.status());
+    const VideoWriterOptions writer = OutputWriterOptions(options, *selection, *stabilizer);
+    std::string why;
+    if (!writer.Check(&why)) return UsageError(InvalidArgumentError(why));
+    StatusOr<EncodedVideo> written = EncodeFastForward(options, *selection, *stabilizer, writer);
+    if (!written.ok()) return Fail(kCommand, written.status());
+    encoded = std::move(written).value();
   }
-
-  if (!frames_path.empty()) {
-    FastForwardResult result;
-    result.speedup = options.speedup;
-    result.method = FastForwardMethodName(options.method);
-    result.selected_frames = *selected;
-    const Status written = WriteFastForwardJson(frames_path, result);
-    if (!written.ok()) return Fail(kCommand, written);
+  if (Status written = WriteFastForwardResults(options, *selection, encoded); !written.ok()) {
+    return Fail(kCommand, written);
   }
-  if (!summary_path.empty()) {
-    nlohmann::json document = {{"format", "egotask.fastforward_summary/1"},
-                               {"input", input},
-                               {"requested_speedup", options.speedup},
-                               {"selection", ToJson(summary)},
-                               {"source_frames", scanned->size()},
-                               {"frames_written", frames_written},
-                               {"encode_time_s", encode_s}};
-    if (!output.empty()) {
-      document["output"] = output;
-      document["codec"] = codec_name;
-      document["stabilized"] = stabilize;
-      document["image_shakiness"] = {{"pairs", image_shakiness.pairs},
-                                     {"failed", image_shakiness.failed},
-                                     {"mean", image_shakiness.mean},
-                                     {"p95", image_shakiness.p95}};
-    }
-    const Status written = WriteFileAtomically(summary_path, document.dump(2) + "\n");
-    if (!written.ok()) return Fail(kCommand, written);
-  }
-  if (!output.empty()) {
-    EGO_LOG(kInfo) << "wrote " << frames_written << " frames (" << codec_name << ") to " << output;
+  if (!options.output.empty()) {
+    EGO_LOG(kInfo) << "wrote " << encoded.frames_written << " frames (" << encoded.codec_name
+                   << ") to " << options.output;
   }
   return kExitOk;
 }

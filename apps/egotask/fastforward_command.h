@@ -1,0 +1,100 @@
+#pragma once
+
+// egotask fastforward as a library: the options of the command, their
+// validation and the steps of its pipeline. RunFastForward (commands.h) is
+// parse -> ResolveFastForwardOptions -> Validate -> SelectFastForwardFrames
+// -> (with -o) CreateStabilizer, OutputWriterOptions, EncodeFastForward ->
+// WriteFastForwardResults.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apps/egotask/task_runs.h"
+#include "apps/egotask/trajectory_run.h"
+#include "core/base/status.h"
+#include "core/camera/camera_model.h"
+#include "datasets/frame_source.h"
+#include "datasets/video_writer.h"
+#include "tasks/fastforward/frame_selection.h"
+#include "tasks/fastforward/image_shakiness.h"
+#include "tasks/fastforward/stabilizer.h"
+
+namespace ego::cli {
+
+struct FastForwardCommandOptions {
+  std::string input;            // INPUT: a video, image folder, TUM or EuRoC sequence.
+  std::string output;           // -o video; empty: none.
+  std::string frames_path;      // --frames JSON; empty: none.
+  std::string trajectory_path;  // --trajectory; empty: computed from `input`.
+  std::string summary_path;     // --summary JSON; empty: none.
+  std::string method_name = "egosampling";
+  std::string size_text;  // --size WxH; empty: the source's (or the crop's).
+  FastForwardOptions selection;
+  StabilizerOptions stabilizer;
+  VideoWriterOptions writer;  // crf and codec from the flags; the rest by OutputWriterOptions.
+  TrajectoryRunOptions run;
+  double bitrate_kbps = 0.0;  // 0: quality-based.
+  double output_fps = 0.0;    // 0: the source's.
+  bool stabilize = false;
+  bool first_order = false;
+  bool show_progress = true;  // Progress lines of the decoding passes.
+  // Set by ResolveFastForwardOptions from size_text; 0: not given.
+  int out_width = 0;
+  int out_height = 0;
+
+  // The checks of the flags, in the order the command reports the first
+  // failure: method, speed-up, selection options, outputs, size, bit rate and
+  // frame rate, stabiliser. After ResolveFastForwardOptions.
+  Status Validate() const;
+};
+
+// The options that follow from the flags: the selection method, its order,
+// the output size and the stabiliser's size. Leaves what does not parse for
+// Validate to report.
+void ResolveFastForwardOptions(FastForwardCommandOptions* options);
+
+struct FastForwardSelection {
+  FrameSourceInfo info;               // Of the input.
+  std::optional<CameraModel> camera;  // Always set by SelectFastForwardFrames.
+  double source_fps = 0.0;            // The video's, else --fps.
+  size_t source_frames = 0;
+  FastForwardInput graph_input;
+  std::vector<int64_t> selected;  // Source frame indices, increasing.
+  FastForwardSummary summary;
+};
+
+// The frames of the fast-forward: the trajectory (read or computed), the
+// scan of the video and the frame selection. Stops with a Cancelled error on
+// SIGINT/SIGTERM (with a StopSignalScope).
+StatusOr<FastForwardSelection> SelectFastForwardFrames(const FastForwardCommandOptions& options);
+
+// The rotation stabiliser of the selected frames with --stabilize, else none.
+StatusOr<std::optional<RotationStabilizer>> CreateStabilizer(
+    const FastForwardCommandOptions& options, const FastForwardSelection& selection);
+
+// The encoder's options: the stabiliser's size, --size or the source's
+// (made even), the frame rate and bit rate. Not checked.
+VideoWriterOptions OutputWriterOptions(const FastForwardCommandOptions& options,
+                                       const FastForwardSelection& selection,
+                                       const std::optional<RotationStabilizer>& stabilizer);
+
+struct EncodedVideo {
+  int64_t frames_written = 0;
+  std::string codec_name;
+  double encode_s = 0.0;
+  ImageShakinessStats image_shakiness;  // Measured with --summary only.
+};
+
+// Decodes the input again and writes the selected frames to options.output.
+StatusOr<EncodedVideo> EncodeFastForward(const FastForwardCommandOptions& options,
+                                         const FastForwardSelection& selection,
+                                         const std::optional<RotationStabilizer>& stabilizer,
+                                         const VideoWriterOptions& writer_options);
+
+// --frames and --summary.
+Status WriteFastForwardResults(const FastForwardCommandOptions& options,
+                               const FastForwardSelection& selection, const EncodedVideo& encoded);
+
+}  // namespace ego::cli
