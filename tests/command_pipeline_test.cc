@@ -14,6 +14,7 @@
 
 #include "apps/egotask/activity_command.h"
 #include "apps/egotask/gaze_command.h"
+#include "apps/egotask/report_command.h"
 #include "datasets/task_results.h"
 #include "tests/cli_test_util.h"
 
@@ -202,6 +203,26 @@ TEST(SegmentPipelineTest, BadInputsAreStatusesWithTheirReason) {
   std::string model_path;
   EXPECT_FALSE(LoadActivityModel(options, &model_path).ok());
   EXPECT_EQ(model_path, options.model_path);
+}
+
+TEST(ReportPipelineTest, TheOutputFolderIsCheckedFirst) {
+  TemporaryFolder folder;
+  ReportCommandOptions options;
+  options.input = folder / "none.mp4";
+  options.output = folder / "no/such";
+  Status status = options.Validate();
+  EXPECT_EQ(status.code(), StatusCode::kNotFound);
+  EXPECT_EQ(status.message(), options.output + ": no folder " + (folder / "no"));
+  std::ofstream(folder / "file") << "x";
+  options.output = folder / "file";
+  EXPECT_EQ(options.Validate().message(), options.output + ": exists and is not a folder");
+  // A missing input fails before the folder is made.
+  options.output = folder / "report";
+  ASSERT_TRUE(options.Validate().ok());
+  status = WriteReport(options);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("none.mp4"), std::string::npos) << status.message();
+  EXPECT_FALSE(std::filesystem::exists(options.output));
 }
 
 }  // namespace

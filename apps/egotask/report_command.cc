@@ -13,6 +13,7 @@
 
 #include "apps/egotask/cli_common.h"
 #include "apps/egotask/commands.h"
+#include "apps/egotask/report_command.h"
 #include "apps/egotask/task_runs.h"
 #include "apps/egotask/trajectory_run.h"
 #include "core/base/logging.h"
@@ -89,185 +90,232 @@ std::vector<int> ClassesAtPoses(const Trajectory& trajectory, const FrameClassif
   return classes;
 }
 
-struct ReportArgs {
-  std::string input;
-  std::string output;
-  double speedup = 10.0;
-  TrajectoryRunOptions run;
+Status Stopped() { return CancelledError("interrupted"); }
+
+// The default models of segment and stairs.
+struct ReportModels {
+  ActivityModel segment;
+  ActivityModel stairs;
 };
 
-int Report(ReportArgs args) {
-  const std::string command = "report";
-  // From the start: a Ctrl-C while the models load is a clean stop too.
-  StopSignalScope stop_signals;
-  const fs::path dir = fs::path(args.output);
-  std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-    return Fail(command, InvalidArgumentError(dir.string() + ": exists and is not a folder"));
-  }
-  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, ec)) {
-    return Fail(command, NotFoundError(dir.string() + ": no folder " + parent.string()));
-  }
-  StatusOr<std::string> segment_model_path = DefaultModelPath(ActivityTask::kSegment);
-  if (!segment_model_path.ok()) return Fail(command, segment_model_path.status());
-  StatusOr<std::string> stairs_model_path = DefaultModelPath(ActivityTask::kStairs);
-  if (!stairs_model_path.ok()) return Fail(command, stairs_model_path.status());
-  StatusOr<ActivityModel> segment_model =
-      ReadActivityModel(*segment_model_path, ActivityTask::kSegment);
-  if (!segment_model.ok()) return Fail(command, segment_model.status());
-  StatusOr<ActivityModel> stairs_model =
-      ReadActivityModel(*stairs_model_path, ActivityTask::kStairs);
-  if (!stairs_model.ok()) return Fail(command, stairs_model.status());
-  FastForwardOptions fastforward_options;
-  fastforward_options.speedup = args.speedup;
-  std::string why;
-  if (!(args.speedup > 1.0) || !fastforward_options.Check(&why)) {
-    return Fail(command, InvalidArgumentError("--speedup must be more than 1" +
-                                              (why.empty() ? "" : ": " + why)));
-  }
+StatusOr<ReportModels> LoadReportModels() {
+  EGO_ASSIGN_OR_RETURN(const std::string segment_path, DefaultModelPath(ActivityTask::kSegment));
+  EGO_ASSIGN_OR_RETURN(const std::string stairs_path, DefaultModelPath(ActivityTask::kStairs));
+  ReportModels models;
+  EGO_ASSIGN_OR_RETURN(models.segment, ReadActivityModel(segment_path, ActivityTask::kSegment));
+  EGO_ASSIGN_OR_RETURN(models.stairs, ReadActivityModel(stairs_path, ActivityTask::kStairs));
+  return models;
+}
 
-  const auto stopped = [&]() { return Fail(command, CancelledError("interrupted")); };
-  if (StopRequested()) return stopped();
-  // The video's size, rate and camera: a bad input fails here, before DIR exists.
-  StatusOr<std::unique_ptr<FrameSource>> probe = OpenFrameSource(args.input, FrameSourceOptions());
-  if (!probe.ok()) return Fail(command, probe.status());
-  const FrameSourceInfo info = (*probe)->info();
-  probe->reset();
-  StatusOr<CameraModel> camera = ChooseCamera(args.run, args.input, info.width, info.height);
-  if (!camera.ok()) return Fail(command, camera.status());
+StatusOr<FastForwardOptions> ReportFastForwardOptions(double speedup) {
+  FastForwardOptions options;
+  options.speedup = speedup;
+  std::string why;
+  if (!(speedup > 1.0) || !options.Check(&why)) {
+    return InvalidArgumentError("--speedup must be more than 1" + (why.empty() ? "" : ": " + why));
+  }
+  return options;
+}
+
+// What the report keeps of its input: the video's size and rate, its camera
+// and the camera of the thumbnails.
+struct ReportInput {
+  FrameSourceInfo info;
+  std::optional<CameraModel> camera;
+  std::optional<CameraModel> thumbnail_camera;
+};
+
+// A bad input fails here, before DIR exists.
+StatusOr<ReportInput> ProbeReportInput(const ReportCommandOptions& options) {
+  ReportInput input;
+  EGO_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> probe,
+                       OpenFrameSource(options.input, FrameSourceOptions()));
+  input.info = probe->info();
+  probe.reset();
+  const FrameSourceInfo& info = input.info;
+  EGO_ASSIGN_OR_RETURN(input.camera,
+                       ChooseCamera(options.run, options.input, info.width, info.height));
   const double thumbnail_scale =
       info.width > kThumbnailWidth ? static_cast<double>(kThumbnailWidth) / info.width : 1.0;
-  StatusOr<CameraModel> thumbnail_camera = ChooseCamera(
-      args.run, args.input, static_cast<int>(std::lround(info.width * thumbnail_scale)),
-      static_cast<int>(std::lround(info.height * thumbnail_scale)));
-  if (!thumbnail_camera.ok()) return Fail(command, thumbnail_camera.status());
+  EGO_ASSIGN_OR_RETURN(input.thumbnail_camera,
+                       ChooseCamera(options.run, options.input,
+                                    static_cast<int>(std::lround(info.width * thumbnail_scale)),
+                                    static_cast<int>(std::lround(info.height * thumbnail_scale))));
+  return input;
+}
 
-  StageTimer timer;
-  timer.Start("egomotion");
-  args.run.progress_label = "report: egomotion";
-  StatusOr<TrajectoryRun> run = ComputeTrajectory(args.input, args.run);
-  if (!run.ok()) return Fail(command, run.status());
-  if (StopRequested()) return stopped();
-  timer.Stop();
-  EGO_LOG(kInfo) << "report: " << run->engine.BriefReport();
-  const Trajectory& trajectory = run->trajectory;
-  if (trajectory.poses.size() < 2) {
+StatusOr<TrajectoryRun> ComputeReportTrajectory(const ReportCommandOptions& options,
+                                                StageTimer* timer) {
+  timer->Start("egomotion");
+  TrajectoryRunOptions run_options = options.run;
+  run_options.progress_label = "report: egomotion";
+  EGO_ASSIGN_OR_RETURN(TrajectoryRun run, ComputeTrajectory(options.input, run_options));
+  if (StopRequested()) return Stopped();
+  timer->Stop();
+  EGO_LOG(kInfo) << "report: " << run.engine.BriefReport();
+  if (run.trajectory.poses.size() < 2) {
     // The tasks need motion: refuse before DIR exists rather than leave a
     // folder with only the trajectory.
-    return Fail(command, DataLossError(args.input + ": " + std::to_string(trajectory.poses.size()) +
-                                       " frame; a report needs at least 2"));
+    return DataLossError(options.input + ": " + std::to_string(run.trajectory.poses.size()) +
+                         " frame; a report needs at least 2");
   }
+  return run;
+}
 
+// Creates DIR and writes the trajectory and its summary into it.
+Status WriteReportTrajectory(const fs::path& dir, TrajectoryRun* run) {
+  std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir, ec)) {
-    return Fail(command, NotFoundError(dir.string() + ": cannot create the folder"));
+    return NotFoundError(dir.string() + ": cannot create the folder");
   }
-  const auto in_dir = [&](const std::string& name) { return (dir / name).string(); };
   run->summary.trajectory = "trajectory.txt";
-  Status written = WriteTumTrajectory(in_dir("trajectory.txt"), trajectory);
-  if (written.ok()) {
-    written = WriteTrajectorySummaryJson(in_dir("trajectory.summary.json"), run->summary);
-  }
-  if (!written.ok()) return Fail(command, written);
+  EGO_RETURN_IF_ERROR(WriteTumTrajectory((dir / "trajectory.txt").string(), run->trajectory));
+  return WriteTrajectorySummaryJson((dir / "trajectory.summary.json").string(), run->summary);
+}
 
-  timer.Start("segment");
-  StatusOr<FrameClassification> segment = SegmentTrajectory(trajectory, *segment_model);
-  if (!segment.ok()) return Fail(command, segment.status());
-  written = WriteFrameClassificationJson(in_dir("segment.json"), *segment);
-  if (!written.ok()) return Fail(command, written);
-  timer.Stop();
+struct ReportActivity {
+  FrameClassification segment;
+  FrameClassification stairs;
+};
 
-  timer.Start("stairs");
-  StatusOr<FrameClassification> stairs = StairsFromTrajectory(trajectory, *stairs_model);
-  if (!stairs.ok()) return Fail(command, stairs.status());
-  written = WriteFrameClassificationJson(in_dir("stairs.json"), *stairs);
-  if (!written.ok()) return Fail(command, written);
-  timer.Stop();
-  if (StopRequested()) return stopped();
+StatusOr<ReportActivity> RunReportActivity(const fs::path& dir, const Trajectory& trajectory,
+                                           const ReportModels& models, StageTimer* timer) {
+  ReportActivity activity;
+  timer->Start("segment");
+  EGO_ASSIGN_OR_RETURN(activity.segment, SegmentTrajectory(trajectory, models.segment));
+  EGO_RETURN_IF_ERROR(
+      WriteFrameClassificationJson((dir / "segment.json").string(), activity.segment));
+  timer->Stop();
+  timer->Start("stairs");
+  EGO_ASSIGN_OR_RETURN(activity.stairs, StairsFromTrajectory(trajectory, models.stairs));
+  EGO_RETURN_IF_ERROR(
+      WriteFrameClassificationJson((dir / "stairs.json").string(), activity.stairs));
+  timer->Stop();
+  return activity;
+}
 
-  timer.Start("gaze");
-  const std::vector<GazeFrame> gaze_frames = ToGazeFrames(trajectory, info.fps);
-  StatusOr<GazeResult> gaze = DetectFixations(gaze_frames, GazeOptions(), &*thumbnail_camera);
-  if (!gaze.ok()) return Fail(command, gaze.status());
+std::string ThumbnailName(size_t k) {
+  char name[64];
+  std::snprintf(name, sizeof(name), "fixation_%03zu.jpg", k);
+  return name;
+}
+
+// The fixations (gaze.json) and their thumbnails.
+StatusOr<FixationResult> RunReportGaze(const ReportCommandOptions& options, const fs::path& dir,
+                                       const Trajectory& trajectory, const ReportInput& input,
+                                       StageTimer* timer) {
+  timer->Start("gaze");
+  const std::vector<GazeFrame> gaze_frames = ToGazeFrames(trajectory, input.info.fps);
+  EGO_ASSIGN_OR_RETURN(const GazeResult gaze,
+                       DetectFixations(gaze_frames, GazeOptions(), &*input.thumbnail_camera));
   FixationResult fixations;
   std::vector<ThumbnailRequest> requests;
-  const auto thumbnail_name = [](size_t k) {
-    char name[64];
-    std::snprintf(name, sizeof(name), "fixation_%03zu.jpg", k);
-    return std::string(name);
-  };
   CollectFixations(
-      *gaze, gaze_frames, [&](size_t k) { return in_dir(thumbnail_name(k)); }, &fixations,
+      gaze, gaze_frames, [&](size_t k) { return (dir / ThumbnailName(k)).string(); }, &fixations,
       &requests);
-  written = WriteFixationJson(in_dir("gaze.json"), fixations);
-  if (written.ok()) written = WriteThumbnails(args.input, requests, kThumbnailWidth);
-  if (!written.ok()) return Fail(command, written);
-  timer.Stop();
-  if (StopRequested()) return stopped();
+  EGO_RETURN_IF_ERROR(WriteFixationJson((dir / "gaze.json").string(), fixations));
+  EGO_RETURN_IF_ERROR(WriteThumbnails(options.input, requests, kThumbnailWidth));
+  timer->Stop();
+  return fixations;
+}
 
-  timer.Start("fastforward");
-  const bool show_progress = args.run.progress && GetLogLevel() <= LogLevel::kInfo;
-  StatusOr<std::vector<DecodedFrameInfo>> scanned = ScanVideo(args.input, true, show_progress);
-  if (!scanned.ok()) return Fail(command, scanned.status());
-  const double source_fps = info.fps > 0.0 ? info.fps : args.run.source.fps;
-  StatusOr<FastForwardInput> graph_input =
-      MatchPosesToFrames(trajectory, *scanned, source_fps, true);
-  if (!graph_input.ok()) return Fail(command, graph_input.status());
-  const Eigen::VectorXd params = camera->params();
-  graph_input->geometry = {info.width, info.height, params[0], params[1]};
-  FastForwardSummary fastforward_summary;
-  StatusOr<std::vector<int64_t>> selected =
-      SelectFrames(*graph_input, fastforward_options, &fastforward_summary);
-  if (!selected.ok()) return Fail(command, selected.status());
-  EGO_LOG(kInfo) << "report: " << fastforward_summary.BriefReport();
+struct ReportFastForward {
+  size_t source_frames = 0;
+  std::vector<int64_t> selected;
+  FastForwardSummary summary;
+};
+
+// The EgoSampling selection of the trajectory's frames.
+StatusOr<ReportFastForward> SelectReportFrames(const ReportCommandOptions& options,
+                                               const Trajectory& trajectory,
+                                               const ReportInput& input,
+                                               const FastForwardOptions& fastforward_options,
+                                               bool show_progress) {
+  ReportFastForward fastforward;
+  EGO_ASSIGN_OR_RETURN(const std::vector<DecodedFrameInfo> scanned,
+                       ScanVideo(options.input, true, show_progress));
+  fastforward.source_frames = scanned.size();
+  const FrameSourceInfo& info = input.info;
+  const double source_fps = info.fps > 0.0 ? info.fps : options.run.source.fps;
+  EGO_ASSIGN_OR_RETURN(FastForwardInput graph_input,
+                       MatchPosesToFrames(trajectory, scanned, source_fps, true));
+  const Eigen::VectorXd params = input.camera->params();
+  graph_input.geometry = {info.width, info.height, params[0], params[1]};
+  EGO_ASSIGN_OR_RETURN(fastforward.selected,
+                       SelectFrames(graph_input, fastforward_options, &fastforward.summary));
+  EGO_LOG(kInfo) << "report: " << fastforward.summary.BriefReport();
+  return fastforward;
+}
+
+// fastforward.mp4 (the selected frames, cropped to even sizes) and fastforward.json.
+StatusOr<ReportFastForward> RunReportFastForward(const ReportCommandOptions& options,
+                                                 const fs::path& dir, const Trajectory& trajectory,
+                                                 const ReportInput& input,
+                                                 const FastForwardOptions& fastforward_options,
+                                                 StageTimer* timer) {
+  timer->Start("fastforward");
+  const bool show_progress = options.run.progress && GetLogLevel() <= LogLevel::kInfo;
+  EGO_ASSIGN_OR_RETURN(
+      ReportFastForward fastforward,
+      SelectReportFrames(options, trajectory, input, fastforward_options, show_progress));
+  const FrameSourceInfo& info = input.info;
+  const double source_fps = info.fps > 0.0 ? info.fps : options.run.source.fps;
   VideoWriterOptions writer_options;
   writer_options.width = info.width - info.width % 2;
   writer_options.height = info.height - info.height % 2;
   writer_options.fps = source_fps > 0.0 ? source_fps : 30.0;
-  StatusOr<std::unique_ptr<VideoWriter>> writer =
-      VideoWriter::Open(in_dir("fastforward.mp4"), writer_options);
-  if (!writer.ok()) return Fail(command, writer.status());
+  EGO_ASSIGN_OR_RETURN(std::unique_ptr<VideoWriter> writer,
+                       VideoWriter::Open((dir / "fastforward.mp4").string(), writer_options));
   const auto crop_to_even = [&](size_t, cv::Mat* image) {
     if (image->cols != writer_options.width || image->rows != writer_options.height) {
       *image = (*image)(cv::Rect(0, 0, writer_options.width, writer_options.height)).clone();
     }
     return Status::Ok();
   };
-  written = EncodeSelectedFrames(args.input, *selected, crop_to_even, show_progress, writer->get(),
-                                 nullptr);
-  if (written.ok()) written = (*writer)->Close();
-  if (!written.ok()) return Fail(command, written);
-  FastForwardResult fastforward;
-  fastforward.speedup = args.speedup;
-  fastforward.method = FastForwardMethodName(fastforward_options.method);
-  fastforward.selected_frames = *selected;
-  written = WriteFastForwardJson(in_dir("fastforward.json"), fastforward);
-  if (!written.ok()) return Fail(command, written);
-  timer.Stop();
+  EGO_RETURN_IF_ERROR(EncodeSelectedFrames(options.input, fastforward.selected, crop_to_even,
+                                           show_progress, writer.get(), nullptr));
+  EGO_RETURN_IF_ERROR(writer->Close());
+  FastForwardResult result;
+  result.speedup = options.speedup;
+  result.method = FastForwardMethodName(fastforward_options.method);
+  result.selected_frames = fastforward.selected;
+  EGO_RETURN_IF_ERROR(WriteFastForwardJson((dir / "fastforward.json").string(), result));
+  timer->Stop();
+  return fastforward;
+}
 
-  timer.Start("plots");
-  const std::vector<int> transit = ClassesAtPoses(trajectory, *segment, "transit");
-  const std::vector<int> climbing = ClassesAtPoses(trajectory, *stairs, "stairs");
-  std::vector<PoseActivity> activity(trajectory.poses.size(), PoseActivity::kUnknown);
-  std::vector<double> timestamps;
-  for (size_t i = 0; i < trajectory.poses.size(); ++i) {
-    timestamps.push_back(trajectory.poses[i].timestamp_s);
+// The activity of each pose: stairs over transit over stationary.
+std::vector<PoseActivity> PoseActivities(const std::vector<int>& transit,
+                                         const std::vector<int>& climbing) {
+  std::vector<PoseActivity> activity(transit.size(), PoseActivity::kUnknown);
+  for (size_t i = 0; i < transit.size(); ++i) {
     if (climbing[i] == 1) {
       activity[i] = PoseActivity::kStairs;
     } else if (transit[i] >= 0) {
       activity[i] = transit[i] == 1 ? PoseActivity::kTransit : PoseActivity::kStationary;
     }
   }
-  const std::string name = fs::path(args.input).filename().string();
-  written = WriteImage(dir / "trajectory_top.png",
-                       PlotTrajectoryView(trajectory, activity, TrajectoryView::kTop,
-                                          "trajectory from above: " + name));
-  if (written.ok()) {
-    written = WriteImage(dir / "trajectory_side.png",
-                         PlotTrajectoryView(trajectory, activity, TrajectoryView::kSide,
-                                            "trajectory from the side: " + name));
-  }
+  return activity;
+}
+
+// trajectory_top.png, trajectory_side.png and timeline.png.
+Status WriteReportPlots(const ReportCommandOptions& options, const fs::path& dir,
+                        const Trajectory& trajectory, const ReportActivity& activity,
+                        const FixationResult& fixations, StageTimer* timer) {
+  timer->Start("plots");
+  const std::vector<int> transit = ClassesAtPoses(trajectory, activity.segment, "transit");
+  const std::vector<int> climbing = ClassesAtPoses(trajectory, activity.stairs, "stairs");
+  const std::vector<PoseActivity> poses = PoseActivities(transit, climbing);
+  std::vector<double> timestamps;
+  for (const TrajectoryPose& pose : trajectory.poses) timestamps.push_back(pose.timestamp_s);
+  const std::string name = fs::path(options.input).filename().string();
+  EGO_RETURN_IF_ERROR(WriteImage(dir / "trajectory_top.png",
+                                 PlotTrajectoryView(trajectory, poses, TrajectoryView::kTop,
+                                                    "trajectory from above: " + name)));
+  EGO_RETURN_IF_ERROR(WriteImage(dir / "trajectory_side.png",
+                                 PlotTrajectoryView(trajectory, poses, TrajectoryView::kSide,
+                                                    "trajectory from the side: " + name)));
   std::vector<std::pair<double, double>> fixation_times;
   for (const auto& f : fixations.fixations) fixation_times.emplace_back(f.start_s, f.end_s);
   const std::vector<TimelineRow> rows = {
@@ -280,19 +328,26 @@ int Report(ReportArgs args) {
        {"static", "stairs"},
        {cv::Scalar(200, 200, 200), PoseActivityColour(PoseActivity::kStairs)}},
   };
-  if (written.ok()) {
-    written = WriteImage(dir / "timeline.png",
-                         PlotTimeline(timestamps, rows, fixation_times, "activity: " + name));
-  }
-  if (!written.ok()) return Fail(command, written);
-  timer.Stop();
+  EGO_RETURN_IF_ERROR(WriteImage(
+      dir / "timeline.png", PlotTimeline(timestamps, rows, fixation_times, "activity: " + name)));
+  timer->Stop();
+  return Status::Ok();
+}
 
-  ReportPage page;
-  page.title = "egotask report: " + name;
-  page.subtitle = "Egomotion computed once from " + args.input +
-                  "; segment, stairs, gaze and fast-forward (EgoSampling) run on it.";
-  const TrajectorySummary& summary = run->summary;
-  page.summary = {
+// Everything the page shows.
+struct ReportResults {
+  TrajectorySummary summary;
+  ReportActivity activity;
+  FixationResult fixations;
+  ReportFastForward fastforward;
+};
+
+// The summary table: the engine's counts, the tasks' results and the timings.
+std::vector<std::pair<std::string, std::string>> SummaryRows(const ReportResults& results,
+                                                             const StageTimer& timer,
+                                                             double* total_s) {
+  const TrajectorySummary& summary = results.summary;
+  std::vector<std::pair<std::string, std::string>> rows = {
       {"duration", Format("%.1f s", summary.duration_s)},
       {"frames", std::to_string(summary.frames) + " (tracked " + std::to_string(summary.tracked) +
                      ", interpolated " + std::to_string(summary.interpolated) + ", lost " +
@@ -304,33 +359,46 @@ int Report(ReportArgs args) {
                                  std::to_string(summary.loops->corrections) + " corrections)"
                            : "\u2014 (not reported by the engine)"},
       {"breaks", std::to_string(summary.breaks)},
-      {"segments", std::to_string(segment->segments.size()) + " (segment), " +
-                       std::to_string(stairs->segments.size()) + " (stairs)"},
-      {"fixations", std::to_string(fixations.fixations.size())},
-      {"fast-forward", std::to_string(selected->size()) + " frames, speed-up " +
-                           Format("%.1f", fastforward_summary.achieved_speedup)},
+      {"segments", std::to_string(results.activity.segment.segments.size()) + " (segment), " +
+                       std::to_string(results.activity.stairs.segments.size()) + " (stairs)"},
+      {"fixations", std::to_string(results.fixations.fixations.size())},
+      {"fast-forward", std::to_string(results.fastforward.selected.size()) + " frames, speed-up " +
+                           Format("%.1f", results.fastforward.summary.achieved_speedup)},
   };
   for (const auto& [stage, seconds] : summary.timing_s) {
-    page.summary.emplace_back("time: egomotion " + stage, Format("%.2f s", seconds));
+    rows.emplace_back("time: egomotion " + stage, Format("%.2f s", seconds));
   }
-  double total_s = 0.0;
+  *total_s = 0.0;
   for (const auto& [stage, seconds] : timer.stages()) {
-    page.summary.emplace_back("time: " + stage, Format("%.2f s", seconds));
-    total_s += seconds;
+    rows.emplace_back("time: " + stage, Format("%.2f s", seconds));
+    *total_s += seconds;
   }
-  page.summary.emplace_back("time: report total", Format("%.2f s", total_s));
+  rows.emplace_back("time: report total", Format("%.2f s", *total_s));
+  return rows;
+}
+
+ReportPage BuildReportPage(const ReportCommandOptions& options, const fs::path& dir,
+                           const ReportResults& results, const StageTimer& timer, double* total_s) {
+  ReportPage page;
+  page.title = "egotask report: " + fs::path(options.input).filename().string();
+  page.subtitle = "Egomotion computed once from " + options.input +
+                  "; segment, stairs, gaze and fast-forward (EgoSampling) run on it.";
+  page.summary = SummaryRows(results, timer, total_s);
   page.images = {{"trajectory_top.png", "Trajectory from above, coloured by activity"},
                  {"trajectory_side.png", "Trajectory from the side, coloured by activity"},
                  {"timeline.png", "Activity timeline: segment, stairs and gaze fixations"}};
-  for (size_t k = 0; k < fixations.fixations.size(); ++k) {
-    const std::string thumbnail = thumbnail_name(k);
+  std::error_code ec;
+  const std::vector<FixationResult::Fixation>& fixations = results.fixations.fixations;
+  for (size_t k = 0; k < fixations.size(); ++k) {
+    const std::string thumbnail = ThumbnailName(k);
     page.fixations.push_back({fs::exists(dir / thumbnail, ec) ? thumbnail : "",
-                              fixations.fixations[k].start_s, fixations.fixations[k].end_s});
+                              fixations[k].start_s, fixations[k].end_s});
   }
   page.video = "fastforward.mp4";
-  page.video_caption = "EgoSampling fast-forward: " + std::to_string(selected->size()) + " of " +
-                       std::to_string(scanned->size()) + " frames (requested speed-up " +
-                       Format("%.1f", args.speedup) + ").";
+  page.video_caption =
+      "EgoSampling fast-forward: " + std::to_string(results.fastforward.selected.size()) + " of " +
+      std::to_string(results.fastforward.source_frames) + " frames (requested speed-up " +
+      Format("%.1f", options.speedup) + ").";
   page.files = {{"trajectory.txt", "trajectory (TUM: t tx ty tz qx qy qz qw, arbitrary scale)"},
                 {"trajectory.summary.json", "trajectory summary (egotask.trajectory_summary/1)"},
                 {"segment.json", "stationary / transit a frame (egotask.segment/1)"},
@@ -338,13 +406,64 @@ int Report(ReportArgs args) {
                 {"gaze.json", "fixations (egotask.gaze/1)"},
                 {"fastforward.json", "selected frames (egotask.fastforward/1)"},
                 {"fastforward.mp4", "fast-forward video (H.264)"}};
-  written = WriteFileAtomically(in_dir("index.html"), RenderReportHtml(page));
-  if (!written.ok()) return Fail(command, written);
-  EGO_LOG(kInfo) << "report: " << summary.frames << " frames, " << fixations.fixations.size()
-                 << " fixations, " << selected->size() << " fast-forward frames in "
-                 << Format("%.1f", total_s) << " s; wrote " << in_dir("index.html");
-  return kExitOk;
+  return page;
 }
+
+// The tasks on the computed trajectory, each writing its files into `dir`.
+Status RunReportTasks(const ReportCommandOptions& options, const fs::path& dir,
+                      const Trajectory& trajectory, const ReportInput& input,
+                      const ReportModels& models, const FastForwardOptions& fastforward_options,
+                      StageTimer* timer, ReportResults* results) {
+  EGO_ASSIGN_OR_RETURN(results->activity, RunReportActivity(dir, trajectory, models, timer));
+  if (StopRequested()) return Stopped();
+  EGO_ASSIGN_OR_RETURN(results->fixations, RunReportGaze(options, dir, trajectory, input, timer));
+  if (StopRequested()) return Stopped();
+  EGO_ASSIGN_OR_RETURN(results->fastforward, RunReportFastForward(options, dir, trajectory, input,
+                                                                  fastforward_options, timer));
+  return WriteReportPlots(options, dir, trajectory, results->activity, results->fixations, timer);
+}
+
+}  // namespace
+
+Status ReportCommandOptions::Validate() const {
+  const fs::path dir = fs::path(output);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    return InvalidArgumentError(dir.string() + ": exists and is not a folder");
+  }
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec)) {
+    return NotFoundError(dir.string() + ": no folder " + parent.string());
+  }
+  return Status::Ok();
+}
+
+Status WriteReport(const ReportCommandOptions& options) {
+  EGO_ASSIGN_OR_RETURN(const ReportModels models, LoadReportModels());
+  EGO_ASSIGN_OR_RETURN(const FastForwardOptions fastforward_options,
+                       ReportFastForwardOptions(options.speedup));
+  if (StopRequested()) return Stopped();
+  EGO_ASSIGN_OR_RETURN(const ReportInput input, ProbeReportInput(options));
+  StageTimer timer;
+  EGO_ASSIGN_OR_RETURN(TrajectoryRun run, ComputeReportTrajectory(options, &timer));
+  const fs::path dir = fs::path(options.output);
+  EGO_RETURN_IF_ERROR(WriteReportTrajectory(dir, &run));
+  ReportResults results;
+  EGO_RETURN_IF_ERROR(RunReportTasks(options, dir, run.trajectory, input, models,
+                                     fastforward_options, &timer, &results));
+  results.summary = run.summary;
+  double total_s = 0.0;
+  const ReportPage page = BuildReportPage(options, dir, results, timer, &total_s);
+  const std::string index = (dir / "index.html").string();
+  EGO_RETURN_IF_ERROR(WriteFileAtomically(index, RenderReportHtml(page)));
+  EGO_LOG(kInfo) << "report: " << run.summary.frames << " frames, "
+                 << results.fixations.fixations.size() << " fixations, "
+                 << results.fastforward.selected.size() << " fast-forward frames in "
+                 << Format("%.1f", total_s) << " s; wrote " << index;
+  return Status::Ok();
+}
+
+namespace {
 
 // Calls a subcommand's Run function with arguments built here.
 int RunWith(int (*run)(int, char**), std::vector<std::string> arguments) {
@@ -362,19 +481,23 @@ int RunReport(int argc, char** argv) {
       "fast-forward) and writes the results with an HTML page of pictures into a folder",
       "egotask report");
   AddCommonOptions(app);
-  ReportArgs args;
+  ReportCommandOptions options;
   bool no_progress = false;
-  app.add_option("VIDEO", args.input, "Video file, image folder, TUM or EuRoC sequence")
+  app.add_option("VIDEO", options.input, "Video file, image folder, TUM or EuRoC sequence")
       ->required();
-  app.add_option("-o,--output", args.output, "Output folder (created; existing files replaced)")
+  app.add_option("-o,--output", options.output, "Output folder (created; existing files replaced)")
       ->required();
-  app.add_option("--speedup", args.speedup, "Speed-up of the fast-forward video (> 1)")
+  app.add_option("--speedup", options.speedup, "Speed-up of the fast-forward video (> 1)")
       ->capture_default_str();
-  AddTrajectoryRunOptions(app, &args.run);
+  AddTrajectoryRunOptions(app, &options.run);
   app.add_flag("--no-progress", no_progress, "No progress lines on stderr");
   if (const int code = Parse(app, argc, argv); code >= 0) return code;
-  args.run.progress = !no_progress;
-  return Report(args);
+  options.run.progress = !no_progress;
+  // From the start: a Ctrl-C while the models load is a clean stop too.
+  StopSignalScope stop_signals;
+  if (Status valid = options.Validate(); !valid.ok()) return Fail("report", valid);
+  if (Status written = WriteReport(options); !written.ok()) return Fail("report", written);
+  return kExitOk;
 }
 
 int RunDemo(int argc, char** argv) {

@@ -1,0 +1,30 @@
+#pragma once
+
+// egotask report as a library: its options, their validation and the
+// pipeline that computes the egomotion once, runs every task on it and
+// writes the folder with its HTML page. RunReport (commands.h) is parse ->
+// Validate -> WriteReport.
+
+#include <string>
+
+#include "apps/egotask/trajectory_run.h"
+#include "core/base/status.h"
+
+namespace ego::cli {
+
+struct ReportCommandOptions {
+  std::string input;      // VIDEO.
+  std::string output;     // -o folder: created; existing files replaced.
+  double speedup = 10.0;  // Of the fast-forward video (> 1).
+  TrajectoryRunOptions run;
+
+  // The output folder: a folder or nothing, in an existing folder.
+  Status Validate() const;
+};
+
+// The whole report of options.input into options.output (after Validate).
+// A bad input fails before the folder exists; SIGINT/SIGTERM (with a
+// StopSignalScope) stop with a Cancelled error between the stages.
+Status WriteReport(const ReportCommandOptions& options);
+
+}  // namespace ego::cli
