@@ -15,7 +15,9 @@
 #include "apps/egotask/activity_command.h"
 #include "apps/egotask/gaze_command.h"
 #include "apps/egotask/report_command.h"
+#include "apps/egotask/synth_command.h"
 #include "datasets/task_results.h"
+#include "datasets/trajectory.h"
 #include "tests/cli_test_util.h"
 
 namespace ego::cli {
@@ -223,6 +225,51 @@ TEST(ReportPipelineTest, TheOutputFolderIsCheckedFirst) {
   EXPECT_FALSE(status.ok());
   EXPECT_NE(status.message().find("none.mp4"), std::string::npos) << status.message();
   EXPECT_FALSE(std::filesystem::exists(options.output));
+}
+
+TEST(SynthPipelineTest, RendersTheFolderWithOneGroundTruthPoseAFrame) {
+  TemporaryFolder folder;
+  SynthArgs args;
+  args.scenario = "mixed_day";
+  args.frames = 6;
+  args.width = 64;
+  args.height = 48;
+  args.no_blur = true;
+  args.threads = 1;
+  args.output = folder / "v";
+  ASSERT_TRUE(args.Validate().ok());
+  SynthTiming timing;
+  const Status status = Synthesize(args, false, &timing);
+  ASSERT_TRUE(status.ok()) << status.ToString();
+  for (const char* name :
+       {"video.mp4", "groundtruth.txt", "calib.json", "labels.json", "meta.json"}) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(folder / ("v/" + std::string(name)))) << name;
+  }
+  const StatusOr<Trajectory> groundtruth = ReadTumTrajectory(folder / "v/groundtruth.txt");
+  ASSERT_TRUE(groundtruth.ok()) << groundtruth.status().ToString();
+  ASSERT_EQ(groundtruth->poses.size(), 6u);
+  EXPECT_DOUBLE_EQ(groundtruth->poses[3].timestamp_s, 3.0 / 30.0);
+  EXPECT_GT(timing.total_s, 0.0);
+
+  // A second run into the same, now full, folder needs --force.
+  const Status again = Synthesize(args, false, &timing);
+  EXPECT_EQ(again.code(), StatusCode::kFailedPrecondition);
+  EXPECT_EQ(again.message(), args.output + " exists and is not empty (use --force to replace it)");
+}
+
+TEST(SynthPipelineTest, BadArgumentsAreInvalid) {
+  SynthArgs args;
+  EXPECT_EQ(args.Validate().message(), "--scenario is required (see --list)");
+  args.scenario = "nope";
+  EXPECT_EQ(args.Validate().message(), "unknown scenario 'nope' (see 'egotask synth --list')");
+  args.scenario = "mixed_day";
+  EXPECT_EQ(args.Validate().message(), "-o DIR is required");
+  int width = 0, height = 0;
+  EXPECT_TRUE(ParseSynthSize("320x240", &width, &height).ok());
+  EXPECT_EQ(width, 320);
+  EXPECT_EQ(height, 240);
+  EXPECT_EQ(ParseSynthSize("15x16", &width, &height).code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(ParseSynthSize("640", &width, &height).code(), StatusCode::kInvalidArgument);
 }
 
 }  // namespace

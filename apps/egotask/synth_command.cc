@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -30,7 +29,9 @@
 #include "apps/egotask/cli_common.h"
 #include "apps/egotask/commands.h"
 #include "apps/egotask/progress.h"
+#include "apps/egotask/synth_command.h"
 #include "core/base/logging.h"
+#include "core/base/timing.h"
 #include "datasets/atomic_file.h"
 #include "datasets/calibration_io.h"
 #include "datasets/labels.h"
@@ -126,25 +127,9 @@ Status FailedPreconditionError(std::string message) {
   return {StatusCode::kFailedPrecondition, std::move(message)};
 }
 
-struct SynthArgs {
-  std::string scenario;
-  uint64_t seed = 1;
-  std::string output;
-  int frames = 0;  // 0: the scenario's default
-  double fps = 30.0;
-  int width = 640;
-  int height = 480;
-  bool no_blur = false;
-  bool no_distortion = false;
-  bool no_noise = false;
-  bool png = false;
-  bool depth = false;
-  bool force = false;
-  int threads = 0;       // 0: all cores
-  int texture_size = 0;  // 0: by image width
-};
+}  // namespace
 
-Status ParseSize(const std::string& text, int* width, int* height) {
+Status ParseSynthSize(const std::string& text, int* width, int* height) {
   static const std::regex pattern("([0-9]{1,5})x([0-9]{1,5})");
   std::smatch match;
   if (!std::regex_match(text, match, pattern)) {
@@ -159,6 +144,8 @@ Status ParseSize(const std::string& text, int* width, int* height) {
   }
   return Status::Ok();
 }
+
+namespace {
 
 std::string ScenarioDescription(const std::string& name) {
   if (name == "street_walk") return "city streets: walking with head sweeps, glances, fixations";
@@ -321,22 +308,13 @@ std::string FramePath(const fs::path& dir, int index) {
   return (dir / name).string();
 }
 
-struct Timing {
-  double build_s = 0.0;
-  double render_s = 0.0;
-  double render_cpu_s = 0.0;  // CPU time of all render threads: robust to other load
-  double total_s = 0.0;
-};
-
-Status Synthesize(const SynthArgs& args, bool verbose_progress, Timing* timing) {
-  const auto start = std::chrono::steady_clock::now();
-  const fs::path target = fs::path(args.output).lexically_normal();
+Status CheckSynthTarget(const fs::path& target, bool force) {
   std::error_code error;
   if (fs::exists(target, error)) {
     if (!fs::is_directory(target, error)) {
       return FailedPreconditionError(target.string() + " exists and is not a folder");
     }
-    if (!fs::is_empty(target, error) && !args.force) {
+    if (!fs::is_empty(target, error) && !force) {
       return FailedPreconditionError(target.string() +
                                      " exists and is not empty (use --force to replace it)");
     }
@@ -345,8 +323,11 @@ Status Synthesize(const SynthArgs& args, bool verbose_progress, Timing* timing) 
   if (!fs::is_directory(parent, error)) {
     return NotFoundError("cannot write " + target.string() + ": no folder " + parent.string());
   }
+  return Status::Ok();
+}
 
-  const VideoFrameRate rate = VideoFrameRateFor(args.fps);
+StatusOr<synth::ScenarioOptions> ScenarioOptionsFor(const SynthArgs& args,
+                                                    const VideoFrameRate& rate) {
   synth::ScenarioOptions scenario_options;
   scenario_options.name = args.scenario;
   scenario_options.num_frames = args.frames;
@@ -359,21 +340,10 @@ Status Synthesize(const SynthArgs& args, bool verbose_progress, Timing* timing) 
       args.texture_size > 0 ? args.texture_size : (args.width >= 480 ? 1024 : 512);
   std::string why;
   if (!scenario_options.Check(&why)) return InvalidArgumentError(why);
+  return scenario_options;
+}
 
-  TemporaryDir temporary;
-  if (Status status = temporary.Create(target); !status.ok()) return status;
-  const fs::path& dir = temporary.path();
-  if (args.png) fs::create_directory(dir / "frames", error);
-  if (!error && args.depth) fs::create_directory(dir / "depth", error);
-  if (error)
-    return NotFoundError("cannot create folders in " + dir.string() + ": " + error.message());
-
-  StatusOr<synth::Scenario> scenario = synth::BuildScenario(scenario_options);
-  if (!scenario.ok()) return scenario.status();
-  const synth::HeadTrajectory& head = scenario->trajectory;
-  const int frames = head.num_frames();
-  timing->build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
+synth::RenderOptions RenderOptionsFor(const SynthArgs& args) {
   synth::RenderOptions render;
   render.num_threads =
       args.threads > 0 ? args.threads
@@ -382,94 +352,161 @@ Status Synthesize(const SynthArgs& args, bool verbose_progress, Timing* timing) 
   render.sensor_noise = !args.no_noise;
   render.exposure_drift = true;
   render.seed = args.seed;
-  if (!render.Check(&why)) return InvalidArgumentError(why);
-  const synth::SynthCamera camera =
-      synth::DefaultHeadCamera(args.width, args.height, !args.no_distortion);
-  if (!camera.Check(&why)) return InvalidArgumentError(why);
-  synth::Renderer renderer(scenario->world->scene, camera, render);
+  return render;
+}
 
-  // Frame i at i * den / num seconds: the video's pts times its time base,
-  // computed the same way, so the ground truth matches the decoder's times.
+// The ground-truth pose of a frame, its quaternion in the hemisphere of the
+// previous pose's.
+TrajectoryPose GroundTruthPose(const synth::RigidPose& world_from_cam, double t,
+                               const Trajectory& groundtruth) {
+  TrajectoryPose pose;
+  pose.timestamp_s = t;
+  // q and -q are the same rotation; keeping consecutive quaternions in one
+  // hemisphere makes the file's columns smooth for plots and tools.
+  Eigen::Quaterniond rotation = world_from_cam.rotation.normalized();
+  if (!groundtruth.poses.empty() &&
+      groundtruth.poses.back().world_from_cam.rotation().quaternion().coeffs().dot(
+          rotation.coeffs()) < 0.0) {
+    rotation.coeffs() = -rotation.coeffs();
+  }
+  pose.world_from_cam = SE3d(rotation, world_from_cam.translation);
+  return pose;
+}
+
+// What the frame loop renders with and writes to.
+struct RenderJob {
+  const synth::HeadTrajectory* head = nullptr;
+  synth::Renderer* renderer = nullptr;
+  VideoWriter* video = nullptr;
+  fs::path dir;  // The temporary output folder.
+};
+
+// Renders every frame into the video (and --png, --depth) and returns the
+// ground-truth trajectory.
+StatusOr<Trajectory> RenderFrames(const SynthArgs& args, const RenderJob& job,
+                                  const std::vector<double>& timestamps, bool verbose_progress,
+                                  SynthTiming* timing) {
+  const int frames = static_cast<int>(timestamps.size());
+  Trajectory groundtruth;
+  groundtruth.poses.reserve(static_cast<size_t>(frames));
+  Progress progress("egotask synth", frames, verbose_progress);
+  const auto pose_at = [&](double time_s) { return job.head->WorldFromCamAt(time_s); };
+  for (int i = 0; i < frames; ++i) {
+    if (g_interrupted) return CancelledError("interrupted; nothing written");
+    const double t = timestamps[static_cast<size_t>(i)];
+    const auto render_start = SteadyClock::now();
+    const std::clock_t cpu_start = std::clock();
+    const synth::RenderedFrame frame = job.renderer->RenderFrame(pose_at, t, i);
+    timing->render_s += SecondsSince(render_start);
+    timing->render_cpu_s += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    EGO_RETURN_IF_ERROR(job.video->Write(frame.image));
+    if (args.png && !cv::imwrite(FramePath(job.dir / "frames", i), frame.image)) {
+      return NotFoundError("cannot write " + FramePath(job.dir / "frames", i));
+    }
+    if (args.depth &&
+        !cv::imwrite(FramePath(job.dir / "depth", i), DepthToMillimetres(frame.depth))) {
+      return NotFoundError("cannot write " + FramePath(job.dir / "depth", i));
+    }
+    groundtruth.poses.push_back(GroundTruthPose(pose_at(t), t, groundtruth));
+    progress.Update(i + 1);
+  }
+  progress.Finish();
+  return groundtruth;
+}
+
+// groundtruth.txt, calib.json, labels.json and meta.json.
+Status WriteGroundTruth(const SynthArgs& args, const fs::path& dir, const synth::Scenario& scenario,
+                        const synth::SynthCamera& camera, const synth::RenderOptions& render,
+                        const VideoFrameRate& rate, const synth::ScenarioOptions& scenario_options,
+                        const std::vector<double>& timestamps, const Trajectory& groundtruth) {
+  EGO_RETURN_IF_ERROR(WriteTumTrajectory((dir / "groundtruth.txt").string(), groundtruth));
+  EGO_RETURN_IF_ERROR(WriteCalibrationJson((dir / "calib.json").string(), ToCalibration(camera)));
+  const Labels labels = ToLabels(scenario.trajectory, timestamps, scenario_options.fps);
+  if (Status status = ValidateLabels(labels); !status.ok()) {
+    return InternalError("synth labels are inconsistent: " + status.message());
+  }
+  EGO_RETURN_IF_ERROR(WriteLabelsJson((dir / "labels.json").string(), labels));
+  return WriteMeta(
+      (dir / "meta.json").string(),
+      MetaJson(args, scenario, camera, render, rate, static_cast<int>(timestamps.size()),
+               scenario_options.texture_size, labels.fixations.size()));
+}
+
+// Frame i at i * den / num seconds: the video's pts times its time base,
+// computed the same way, so the ground truth matches the decoder's times.
+std::vector<double> FrameTimestamps(int frames, const VideoFrameRate& rate) {
   std::vector<double> timestamps(static_cast<size_t>(frames));
   for (int i = 0; i < frames; ++i) {
     timestamps[static_cast<size_t>(i)] = static_cast<double>(i) * rate.den / rate.num;
   }
+  return timestamps;
+}
+
+// The temporary folder and its frames/ and depth/ subfolders.
+Status CreateOutputFolders(const SynthArgs& args, const fs::path& target, TemporaryDir* temporary) {
+  EGO_RETURN_IF_ERROR(temporary->Create(target));
+  const fs::path& dir = temporary->path();
+  std::error_code error;
+  if (args.png) fs::create_directory(dir / "frames", error);
+  if (!error && args.depth) fs::create_directory(dir / "depth", error);
+  if (error)
+    return NotFoundError("cannot create folders in " + dir.string() + ": " + error.message());
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status SynthArgs::Validate() const {
+  if (scenario.empty()) return InvalidArgumentError("--scenario is required (see --list)");
+  if (synth::DefaultScenarioFrames(scenario) == 0) {
+    return InvalidArgumentError("unknown scenario '" + scenario + "' (see 'egotask synth --list')");
+  }
+  if (output.empty()) return InvalidArgumentError("-o DIR is required");
+  return Status::Ok();
+}
+
+Status Synthesize(const SynthArgs& args, bool verbose_progress, SynthTiming* timing) {
+  const auto start = SteadyClock::now();
+  const fs::path target = fs::path(args.output).lexically_normal();
+  EGO_RETURN_IF_ERROR(CheckSynthTarget(target, args.force));
+  const VideoFrameRate rate = VideoFrameRateFor(args.fps);
+  EGO_ASSIGN_OR_RETURN(const synth::ScenarioOptions scenario_options,
+                       ScenarioOptionsFor(args, rate));
+  TemporaryDir temporary;
+  EGO_RETURN_IF_ERROR(CreateOutputFolders(args, target, &temporary));
+  const fs::path& dir = temporary.path();
+
+  EGO_ASSIGN_OR_RETURN(const synth::Scenario scenario, synth::BuildScenario(scenario_options));
+  const synth::HeadTrajectory& head = scenario.trajectory;
+  timing->build_s = SecondsSince(start);
+
+  const synth::RenderOptions render = RenderOptionsFor(args);
+  std::string why;
+  if (!render.Check(&why)) return InvalidArgumentError(why);
+  const synth::SynthCamera camera =
+      synth::DefaultHeadCamera(args.width, args.height, !args.no_distortion);
+  if (!camera.Check(&why)) return InvalidArgumentError(why);
+  synth::Renderer renderer(scenario.world->scene, camera, render);
+  const std::vector<double> timestamps = FrameTimestamps(head.num_frames(), rate);
 
   VideoWriterOptions video_options;
   video_options.width = args.width;
   video_options.height = args.height;
   video_options.fps = args.fps;
   video_options.deterministic = true;
-  StatusOr<std::unique_ptr<VideoWriter>> video =
-      VideoWriter::Open((dir / "video.mp4").string(), video_options);
-  if (!video.ok()) return video.status();
-
-  Trajectory groundtruth;
-  groundtruth.poses.reserve(static_cast<size_t>(frames));
-  Progress progress("egotask synth", frames, verbose_progress);
-  const auto pose_at = [&](double time_s) { return head.WorldFromCamAt(time_s); };
-  for (int i = 0; i < frames; ++i) {
-    if (g_interrupted) return CancelledError("interrupted; nothing written");
-    const double t = timestamps[static_cast<size_t>(i)];
-    const auto render_start = std::chrono::steady_clock::now();
-    const std::clock_t cpu_start = std::clock();
-    const synth::RenderedFrame frame = renderer.RenderFrame(pose_at, t, i);
-    timing->render_s +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - render_start).count();
-    timing->render_cpu_s += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-    if (Status status = (*video)->Write(frame.image); !status.ok()) return status;
-    if (args.png && !cv::imwrite(FramePath(dir / "frames", i), frame.image)) {
-      return NotFoundError("cannot write " + FramePath(dir / "frames", i));
-    }
-    if (args.depth && !cv::imwrite(FramePath(dir / "depth", i), DepthToMillimetres(frame.depth))) {
-      return NotFoundError("cannot write " + FramePath(dir / "depth", i));
-    }
-    const synth::RigidPose world_from_cam = pose_at(t);
-    TrajectoryPose pose;
-    pose.timestamp_s = t;
-    // q and -q are the same rotation; keeping consecutive quaternions in one
-    // hemisphere makes the file's columns smooth for plots and tools.
-    Eigen::Quaterniond rotation = world_from_cam.rotation.normalized();
-    if (!groundtruth.poses.empty() &&
-        groundtruth.poses.back().world_from_cam.rotation().quaternion().coeffs().dot(
-            rotation.coeffs()) < 0.0) {
-      rotation.coeffs() = -rotation.coeffs();
-    }
-    pose.world_from_cam = SE3d(rotation, world_from_cam.translation);
-    groundtruth.poses.push_back(pose);
-    progress.Update(i + 1);
-  }
-  progress.Finish();
-  if (Status status = (*video)->Close(); !status.ok()) return status;
-
-  if (Status status = WriteTumTrajectory((dir / "groundtruth.txt").string(), groundtruth);
-      !status.ok()) {
-    return status;
-  }
-  if (Status status = WriteCalibrationJson((dir / "calib.json").string(), ToCalibration(camera));
-      !status.ok()) {
-    return status;
-  }
-  const Labels labels = ToLabels(head, timestamps, scenario_options.fps);
-  if (Status status = ValidateLabels(labels); !status.ok()) {
-    return InternalError("synth labels are inconsistent: " + status.message());
-  }
-  if (Status status = WriteLabelsJson((dir / "labels.json").string(), labels); !status.ok()) {
-    return status;
-  }
-  if (Status status = WriteMeta((dir / "meta.json").string(),
-                                MetaJson(args, *scenario, camera, render, rate, frames,
-                                         scenario_options.texture_size, labels.fixations.size()));
-      !status.ok()) {
-    return status;
-  }
+  EGO_ASSIGN_OR_RETURN(const std::unique_ptr<VideoWriter> video,
+                       VideoWriter::Open((dir / "video.mp4").string(), video_options));
+  EGO_ASSIGN_OR_RETURN(const Trajectory groundtruth,
+                       RenderFrames(args, {&head, &renderer, video.get(), dir}, timestamps,
+                                    verbose_progress, timing));
+  EGO_RETURN_IF_ERROR(video->Close());
+  EGO_RETURN_IF_ERROR(WriteGroundTruth(args, dir, scenario, camera, render, rate, scenario_options,
+                                       timestamps, groundtruth));
   if (g_interrupted) return CancelledError("interrupted; nothing written");
-  if (Status status = temporary.CommitTo(target, args.force); !status.ok()) return status;
-  timing->total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EGO_RETURN_IF_ERROR(temporary.CommitTo(target, args.force));
+  timing->total_s = SecondsSince(start);
   return Status::Ok();
 }
-
-}  // namespace
 
 int RunSynth(int argc, char** argv) {
   CLI::App app("Render a synthetic egocentric video with ground truth into a folder", kCommand);
@@ -504,21 +541,14 @@ int RunSynth(int argc, char** argv) {
     PrintScenarios();
     return kExitOk;
   }
-  if (args.scenario.empty()) {
-    return Fail(kCommand, InvalidArgumentError("--scenario is required (see --list)"));
-  }
-  if (synth::DefaultScenarioFrames(args.scenario) == 0) {
-    return Fail(kCommand, InvalidArgumentError("unknown scenario '" + args.scenario +
-                                               "' (see 'egotask synth --list')"));
-  }
-  if (args.output.empty()) return Fail(kCommand, InvalidArgumentError("-o DIR is required"));
-  if (Status status = ParseSize(size, &args.width, &args.height); !status.ok()) {
+  if (Status valid = args.Validate(); !valid.ok()) return Fail(kCommand, valid);
+  if (Status status = ParseSynthSize(size, &args.width, &args.height); !status.ok()) {
     return Fail(kCommand, status);
   }
 
   const bool verbose = GetLogLevel() <= LogLevel::kInfo;
   InterruptGuard interrupt_guard;
-  Timing timing;
+  SynthTiming timing;
   const Status status = Synthesize(args, verbose, &timing);
   if (!status.ok()) return Fail(kCommand, status);
   if (verbose) {
