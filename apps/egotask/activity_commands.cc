@@ -21,6 +21,7 @@
 #include "apps/egotask/task_runs.h"
 #include "apps/egotask/trajectory_run.h"
 #include "core/base/logging.h"
+#include "core/base/stats.h"
 #include "datasets/atomic_file.h"
 #include "datasets/frame_source.h"
 #include "datasets/task_results.h"
@@ -162,11 +163,8 @@ Status ComputeEgomotionModelFeatures(const ActivityCommandOptions& options,
 void AddFlowCurves(const DisplacementCurves& curves, std::vector<TimelineCurve>* timeline) {
   std::vector<double> x, y;
   for (int f = 0; f < curves.num_frames(); ++f) {
-    std::vector<double> xs = curves.x[f], ys = curves.y[f];
-    std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
-    std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
-    x.push_back(xs[xs.size() / 2]);
-    y.push_back(-ys[ys.size() / 2]);
+    x.push_back(Median(curves.x[f]));
+    y.push_back(-Median(curves.y[f]));
   }
   timeline->push_back({"median block displacement x, cumulative [px]", x});
   timeline->push_back({"median block displacement -y, cumulative [px]", y});

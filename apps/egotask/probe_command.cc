@@ -4,13 +4,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <string>
 
 #include "apps/egotask/cli_common.h"
 #include "apps/egotask/commands.h"
+#include "core/base/timing.h"
 #include "datasets/frame_source.h"
 #include "datasets/video_reader.h"
 
@@ -34,7 +34,7 @@ struct DecodeReport {
 StatusOr<DecodeReport> DecodeAll(const std::string& path, int max_width) {
   FrameSourceOptions options;
   options.max_width = max_width;
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = SteadyClock::now();
   StatusOr<std::unique_ptr<FrameSource>> source = OpenVideoFile(path, options);
   if (!source.ok()) return source.status();
   DecodeReport report;
@@ -46,7 +46,7 @@ StatusOr<DecodeReport> DecodeAll(const std::string& path, int max_width) {
     if (!got.ok()) return got.status();
     if (!*got) break;
   }
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.seconds = SecondsSince(start);
   const FrameSourceStats& stats = (*source)->stats();
   report.frames = stats.frames_delivered;
   report.corrupt_packets = stats.corrupt_packets;

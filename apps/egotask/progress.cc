@@ -11,16 +11,14 @@ Progress::Progress(std::string name, int64_t total, bool enabled)
       total_(total),
       enabled_(enabled),
       terminal_(::isatty(STDERR_FILENO) != 0),
-      start_(std::chrono::steady_clock::now()),
+      start_(SteadyClock::now()),
       last_draw_(start_) {}
 
-double Progress::ElapsedSeconds() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-}
+double Progress::ElapsedSeconds() const { return SecondsSince(start_); }
 
 void Progress::Update(int64_t done, const std::string& note) {
   if (!enabled_) return;
-  const auto now = std::chrono::steady_clock::now();
+  const auto now = SteadyClock::now();
   const double since_draw = std::chrono::duration<double>(now - last_draw_).count();
   if (since_draw < (terminal_ ? 0.5 : 10.0)) return;
   last_draw_ = now;

@@ -1,8 +1,9 @@
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <string>
+
+#include "core/base/timing.h"
 
 namespace ego::cli {
 
@@ -24,8 +25,8 @@ class Progress {
   bool enabled_;
   bool terminal_;
   bool drawn_ = false;
-  std::chrono::steady_clock::time_point start_;
-  std::chrono::steady_clock::time_point last_draw_;
+  SteadyClock::time_point start_;
+  SteadyClock::time_point last_draw_;
 };
 
 }  // namespace ego::cli

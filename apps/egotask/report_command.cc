@@ -4,7 +4,6 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -17,6 +16,7 @@
 #include "apps/egotask/task_runs.h"
 #include "apps/egotask/trajectory_run.h"
 #include "core/base/logging.h"
+#include "core/base/timing.h"
 #include "datasets/atomic_file.h"
 #include "datasets/frame_source.h"
 #include "datasets/task_results.h"
@@ -42,18 +42,15 @@ class StageTimer {
  public:
   void Start(const std::string& name) {
     name_ = name;
-    start_ = std::chrono::steady_clock::now();
+    start_ = SteadyClock::now();
     EGO_LOG(kInfo) << "report: " << name << " ...";
   }
-  void Stop() {
-    stages_.emplace_back(
-        name_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
-  }
+  void Stop() { stages_.emplace_back(name_, SecondsSince(start_)); }
   const std::vector<std::pair<std::string, double>>& stages() const { return stages_; }
 
  private:
   std::string name_;
-  std::chrono::steady_clock::time_point start_;
+  SteadyClock::time_point start_;
   std::vector<std::pair<std::string, double>> stages_;
 };
 

@@ -14,6 +14,7 @@
 #include "apps/egotask/progress.h"
 #include "apps/egotask/trajectory_run.h"
 #include "core/base/logging.h"
+#include "core/base/stats.h"
 #include "datasets/atomic_file.h"
 #include "datasets/frame_source.h"
 
@@ -65,9 +66,7 @@ std::vector<GazeFrame> ToGazeFrames(const Trajectory& trajectory, double fps) {
       steps.push_back(trajectory.poses[i].timestamp_s - trajectory.poses[i - 1].timestamp_s);
     }
     if (!steps.empty()) {
-      std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
-                       steps.end());
-      fps = 1.0 / steps[steps.size() / 2];
+      fps = 1.0 / Median(steps);
     } else {
       fps = 30.0;
     }
