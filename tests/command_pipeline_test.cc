@@ -13,6 +13,7 @@
 #include <string>
 
 #include "apps/egotask/activity_command.h"
+#include "apps/egotask/eval_command.h"
 #include "apps/egotask/gaze_command.h"
 #include "apps/egotask/report_command.h"
 #include "apps/egotask/synth_command.h"
@@ -270,6 +271,26 @@ TEST(SynthPipelineTest, BadArgumentsAreInvalid) {
   EXPECT_EQ(height, 240);
   EXPECT_EQ(ParseSynthSize("15x16", &width, &height).code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(ParseSynthSize("640", &width, &height).code(), StatusCode::kInvalidArgument);
+}
+
+TEST(EvalPipelineTest, ATrajectoryAgainstItselfHasNoError) {
+  TemporaryFolder folder;
+  EvalCommandOptions options;
+  options.gt_path = folder / "gt.txt";
+  options.est_path = options.gt_path;
+  WriteStandThenWalk(options.gt_path);
+  const StatusOr<TrajectoryEvalResult> result = EvaluateTrajectoryFiles(options);
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_EQ(result->matched_frames, 480);
+  EXPECT_DOUBLE_EQ(result->completeness, 1.0);
+  EXPECT_LT(result->ate_rmse_m, 1e-6);
+  EXPECT_NEAR(result->path_length_m, 1.4 * 8.0, 0.2);
+  EXPECT_EQ(result->breaks, 0);
+
+  options.est_path = folder / "none.txt";
+  const StatusOr<TrajectoryEvalResult> missing = EvaluateTrajectoryFiles(options);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.status().message().find("none.txt"), std::string::npos);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "apps/egotask/cli_common.h"
 #include "apps/egotask/commands.h"
+#include "apps/egotask/eval_command.h"
 #include "datasets/atomic_file.h"
 #include "datasets/labels.h"
 #include "datasets/task_results.h"
@@ -89,61 +90,39 @@ void PrintText(const TrajectoryEvalResult& r) {
   std::printf("breaks              %d (%d gaps, %d resets)\n", r.breaks, r.gaps, r.resets);
 }
 
-int RunEvalTrajectory(const std::string& gt_path, const std::string& est_path,
-                      const TrajectoryEvalOptions& options, bool json, const std::string& output,
-                      const std::string& plot) {
-  const char* kCommand = "eval traj";
-  StatusOr<Trajectory> gt = ReadTrajectoryAnyFormat(gt_path);
-  if (!gt.ok()) return Fail(kCommand, gt.status());
-  StatusOr<Trajectory> est = ReadTrajectoryWithSummary(est_path);
-  if (!est.ok()) return Fail(kCommand, est.status());
-  StatusOr<TrajectoryEvalResult> result =
-      EvaluateTrajectory(ToTimedPoses(*gt), ToTimedPoses(*est), options);
-  if (!result.ok()) return Fail(kCommand, result.status());
+Status WriteEvalPlot(const std::string& plot, const TrajectoryEvalResult& result) {
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", PlotTrajectoryEvaluation(result), png)) {
+    return InternalError("cannot encode the plot");
+  }
+  return WriteFileAtomically(plot, std::string(png.begin(), png.end()));
+}
 
-  if (!plot.empty()) {
-    std::vector<uchar> png;
-    if (!cv::imencode(".png", PlotTrajectoryEvaluation(*result), png)) {
-      return Fail(kCommand, InternalError("cannot encode the plot"));
-    }
-    const Status written = WriteFileAtomically(plot, std::string(png.begin(), png.end()));
-    if (!written.ok()) return Fail(kCommand, written);
-  }
-  const std::string text = ToJson(*result, gt_path, est_path).dump(2) + "\n";
-  if (!output.empty()) {
-    const Status written = WriteFileAtomically(output, text);
-    if (!written.ok()) return Fail(kCommand, written);
-  }
-  if (json) {
+// The plot, the JSON file and what is printed: JSON, or the text unless
+// only -o is given.
+Status WriteTrajectoryEval(const EvalCommandOptions& options, const TrajectoryEvalResult& result) {
+  if (!options.plot.empty()) EGO_RETURN_IF_ERROR(WriteEvalPlot(options.plot, result));
+  const std::string text = ToJson(result, options.gt_path, options.est_path).dump(2) + "\n";
+  if (!options.output.empty()) EGO_RETURN_IF_ERROR(WriteFileAtomically(options.output, text));
+  if (options.json) {
     std::cout << text;
-  } else if (output.empty() || !plot.empty()) {
-    PrintText(*result);
+  } else if (options.output.empty() || !options.plot.empty()) {
+    PrintText(result);
   }
-  return kExitOk;
+  return Status::Ok();
 }
 
-// Prints `document` (or a text form) and writes it to `output` when given.
-int Emit(const char* command, const nlohmann::json& document, bool json, const std::string& output,
-         const std::string& text) {
+// Prints `document` (or a text form) and writes it to -o when given.
+Status Emit(const EvalCommandOptions& options, const nlohmann::json& document,
+            const std::string& text) {
   const std::string dumped = document.dump(2) + "\n";
-  if (!output.empty()) {
-    const Status written = WriteFileAtomically(output, dumped);
-    if (!written.ok()) return Fail(command, written);
-  }
-  std::cout << (json ? dumped : text);
-  return kExitOk;
+  if (!options.output.empty()) EGO_RETURN_IF_ERROR(WriteFileAtomically(options.output, dumped));
+  std::cout << (options.json ? dumped : text);
+  return Status::Ok();
 }
 
-int RunEvalClassification(const std::string& labels_path, const std::string& result_path, bool json,
-                          const std::string& output) {
-  const char* kCommand = "eval segment";
-  StatusOr<Labels> labels = ReadLabelsJson(labels_path);
-  if (!labels.ok()) return Fail(kCommand, labels.status());
-  StatusOr<FrameClassification> prediction = ReadFrameClassificationJson(result_path);
-  if (!prediction.ok()) return Fail(kCommand, prediction.status());
-  StatusOr<ClassificationEvalResult> r = EvaluateClassification(*labels, *prediction);
-  if (!r.ok())
-    return Fail(kCommand, Status(r.status().code(), result_path + ": " + r.status().message()));
+Status EmitClassificationEval(const EvalCommandOptions& options,
+                              const ClassificationEvalResult* r) {
   nlohmann::json classes = nlohmann::json::object();
   std::string text = "task        " + r->task + "\n";
   char line[200];
@@ -168,17 +147,11 @@ int RunEvalClassification(const std::string& labels_path, const std::string& res
                                    {"macro_f1", r->macro_f1},
                                    {"classes", classes},
                                    {"confusion", r->confusion}};
-  return Emit(kCommand, document, json, output, text);
+  return Emit(options, document, text);
 }
 
-int RunEvalGaze(const std::string& labels_path, const std::string& result_path, double min_iou,
-                bool json, const std::string& output) {
-  const char* kCommand = "eval gaze";
-  StatusOr<Labels> labels = ReadLabelsJson(labels_path);
-  if (!labels.ok()) return Fail(kCommand, labels.status());
-  StatusOr<FixationResult> detections = ReadFixationJson(result_path);
-  if (!detections.ok()) return Fail(kCommand, detections.status());
-  const GazeEvalResult r = EvaluateFixations(*labels, *detections, min_iou);
+Status EmitGazeEval(const EvalCommandOptions& options, const GazeEvalResult& r) {
+  const double min_iou = options.min_iou;
   char text[300];
   std::snprintf(text, sizeof(text),
                 "fixations   %d true, %d detected\n"
@@ -196,7 +169,7 @@ int RunEvalGaze(const std::string& labels_path, const std::string& result_path, 
                                    {"recall", r.recall},
                                    {"precision", r.precision},
                                    {"mean_iou", r.mean_iou}};
-  return Emit(kCommand, document, json, output, text);
+  return Emit(options, document, text);
 }
 
 nlohmann::json ToJson(const ShakinessStats& s) {
@@ -206,18 +179,7 @@ nlohmann::json ToJson(const ShakinessStats& s) {
           {"axis_p95_deg", s.axis_p95_deg}};
 }
 
-int RunEvalFastForward(const std::string& gt_path, const std::string& result_path, bool json,
-                       const std::string& output) {
-  const char* kCommand = "eval fastforward";
-  StatusOr<Trajectory> gt = ReadTrajectoryAnyFormat(gt_path);
-  if (!gt.ok()) return Fail(kCommand, gt.status());
-  StatusOr<FastForwardResult> selection = ReadFastForwardJson(result_path);
-  if (!selection.ok()) return Fail(kCommand, selection.status());
-  std::vector<SE3d> poses;
-  for (const TrajectoryPose& pose : gt->poses) poses.push_back(pose.world_from_cam);
-  StatusOr<FastForwardEvalResult> r = EvaluateFastForward(poses, *selection);
-  if (!r.ok())
-    return Fail(kCommand, Status(r.status().code(), result_path + ": " + r.status().message()));
+Status EmitFastForwardEval(const EvalCommandOptions& options, const FastForwardEvalResult* r) {
   char text[600];
   std::snprintf(
       text, sizeof(text),
@@ -236,82 +198,140 @@ int RunEvalFastForward(const std::string& gt_path, const std::string& result_pat
       {"achieved_speedup", r->achieved_speedup}, {"speedup_deviation", r->speedup_deviation},
       {"step_stddev", r->step_stddev},           {"max_step", r->max_step},
       {"selected", ToJson(r->selected)},         {"uniform", ToJson(r->uniform)}};
-  return Emit(kCommand, document, json, output, text);
+  return Emit(options, document, text);
+}
+
+// Runs an evaluation and its output step, failing as "egotask <command>".
+template <typename Result, typename Writer>
+int EvalAndWrite(const char* command, const StatusOr<Result>& result, const Writer& write) {
+  if (!result.ok()) return Fail(command, result.status());
+  if (Status written = write(*result); !written.ok()) return Fail(command, written);
+  return kExitOk;
+}
+
+void AddTrajectoryOptions(CLI::App* traj, EvalCommandOptions* options, bool* no_scale) {
+  TrajectoryEvalOptions& metrics = options->trajectory;
+  traj->add_option("--gt", options->gt_path, "Ground-truth trajectory (TUM, KITTI or EuRoC csv)")
+      ->required();
+  traj->add_option("--est", options->est_path, "Estimated trajectory (TUM)")->required();
+  traj->add_flag("--json", options->json, "Print the metrics as JSON");
+  traj->add_option("-o,--output", options->output, "Also write the JSON metrics to this file");
+  traj->add_option("--plot", options->plot,
+                   "Write a PNG: paths from above, position and rotation error over time");
+  traj->add_option("--max-dt", metrics.max_time_difference_s,
+                   "Largest time difference of associated poses [s]")
+      ->capture_default_str();
+  traj->add_flag("--no-scale", *no_scale, "Align with SE(3) instead of Sim(3) (metric estimates)");
+  traj->add_option("--rpe-windows", metrics.rpe_windows_s,
+                   "Windows of the relative pose error, comma-separated [s]")
+      ->delimiter(',')
+      ->capture_default_str();
+  traj->add_option("--slow-error", metrics.slow_error_s,
+                   "For the RPE's fast part: the estimate's rotation error slower than this is "
+                   "taken out (the drift an ideal loop closure would leave) [s]")
+      ->capture_default_str();
+  traj->add_option("--max-missing", metrics.max_missing_frames,
+                   "Frames without an estimate that make a break when exceeded")
+      ->capture_default_str();
+}
+
+void AddScoreOptions(CLI::App* segment, CLI::App* gaze, CLI::App* fastforward,
+                     EvalCommandOptions* options) {
+  segment->add_option("--labels", options->labels_path, "Ground-truth labels.json")->required();
+  segment->add_option("--result", options->result_path, "segment or stairs JSON to score")
+      ->required();
+  segment->add_flag("--json", options->json, "Print the metrics as JSON");
+  segment->add_option("-o,--output", options->output, "Also write the JSON metrics to this file");
+
+  gaze->add_option("--labels", options->labels_path, "Ground-truth labels.json")->required();
+  gaze->add_option("--result", options->result_path, "fixations JSON to score")->required();
+  gaze->add_option("--min-iou", options->min_iou, "Temporal IoU for a detection to count")
+      ->capture_default_str();
+  gaze->add_flag("--json", options->json, "Print the metrics as JSON");
+  gaze->add_option("-o,--output", options->output, "Also write the JSON metrics to this file");
+
+  fastforward->add_option("--gt", options->gt_path, "Ground-truth trajectory, one pose a frame")
+      ->required();
+  fastforward->add_option("--result", options->result_path, "fastforward JSON to score")
+      ->required();
+  fastforward->add_flag("--json", options->json, "Print the metrics as JSON");
+  fastforward->add_option("-o,--output", options->output,
+                          "Also write the JSON metrics to this file");
 }
 
 }  // namespace
+
+StatusOr<TrajectoryEvalResult> EvaluateTrajectoryFiles(const EvalCommandOptions& options) {
+  EGO_ASSIGN_OR_RETURN(const Trajectory gt, ReadTrajectoryAnyFormat(options.gt_path));
+  EGO_ASSIGN_OR_RETURN(const Trajectory est, ReadTrajectoryWithSummary(options.est_path));
+  return EvaluateTrajectory(ToTimedPoses(gt), ToTimedPoses(est), options.trajectory);
+}
+
+StatusOr<ClassificationEvalResult> EvaluateClassificationFiles(const EvalCommandOptions& options) {
+  EGO_ASSIGN_OR_RETURN(const Labels labels, ReadLabelsJson(options.labels_path));
+  EGO_ASSIGN_OR_RETURN(const FrameClassification prediction,
+                       ReadFrameClassificationJson(options.result_path));
+  StatusOr<ClassificationEvalResult> r = EvaluateClassification(labels, prediction);
+  if (!r.ok()) return Status(r.status().code(), options.result_path + ": " + r.status().message());
+  return r;
+}
+
+StatusOr<GazeEvalResult> EvaluateGazeFiles(const EvalCommandOptions& options) {
+  EGO_ASSIGN_OR_RETURN(const Labels labels, ReadLabelsJson(options.labels_path));
+  EGO_ASSIGN_OR_RETURN(const FixationResult detections, ReadFixationJson(options.result_path));
+  return EvaluateFixations(labels, detections, options.min_iou);
+}
+
+StatusOr<FastForwardEvalResult> EvaluateFastForwardFiles(const EvalCommandOptions& options) {
+  EGO_ASSIGN_OR_RETURN(const Trajectory gt, ReadTrajectoryAnyFormat(options.gt_path));
+  EGO_ASSIGN_OR_RETURN(const FastForwardResult selection, ReadFastForwardJson(options.result_path));
+  std::vector<SE3d> poses;
+  for (const TrajectoryPose& pose : gt.poses) poses.push_back(pose.world_from_cam);
+  StatusOr<FastForwardEvalResult> r = EvaluateFastForward(poses, selection);
+  if (!r.ok()) return Status(r.status().code(), options.result_path + ": " + r.status().message());
+  return r;
+}
 
 int RunEval(int argc, char** argv) {
   CLI::App app("Scores results against ground truth", "egotask eval");
   AddCommonOptions(app);
   app.require_subcommand(1);
-
+  EvalCommandOptions options;
+  bool no_scale = false;
   CLI::App* traj = app.add_subcommand(
       "traj",
       "Trajectory accuracy: association by time, Umeyama Sim(3) alignment, ATE, RPE, rotation "
       "error, completeness and breaks");
-  std::string gt_path;
-  std::string est_path;
-  std::string output;
-  std::string plot;
-  bool json = false;
-  bool no_scale = false;
-  TrajectoryEvalOptions options;
-  traj->add_option("--gt", gt_path, "Ground-truth trajectory (TUM, KITTI or EuRoC csv)")
-      ->required();
-  traj->add_option("--est", est_path, "Estimated trajectory (TUM)")->required();
-  traj->add_flag("--json", json, "Print the metrics as JSON");
-  traj->add_option("-o,--output", output, "Also write the JSON metrics to this file");
-  traj->add_option("--plot", plot,
-                   "Write a PNG: paths from above, position and rotation error over time");
-  traj->add_option("--max-dt", options.max_time_difference_s,
-                   "Largest time difference of associated poses [s]")
-      ->capture_default_str();
-  traj->add_flag("--no-scale", no_scale, "Align with SE(3) instead of Sim(3) (metric estimates)");
-  traj->add_option("--rpe-windows", options.rpe_windows_s,
-                   "Windows of the relative pose error, comma-separated [s]")
-      ->delimiter(',')
-      ->capture_default_str();
-  traj->add_option("--slow-error", options.slow_error_s,
-                   "For the RPE's fast part: the estimate's rotation error slower than this is "
-                   "taken out (the drift an ideal loop closure would leave) [s]")
-      ->capture_default_str();
-  traj->add_option("--max-missing", options.max_missing_frames,
-                   "Frames without an estimate that make a break when exceeded")
-      ->capture_default_str();
-
-  std::string labels_path;
-  std::string result_path;
+  AddTrajectoryOptions(traj, &options, &no_scale);
   CLI::App* segment = app.add_subcommand(
       "segment", "Per-frame activity labels (segment or stairs JSON): accuracy and per-class F1");
-  segment->add_option("--labels", labels_path, "Ground-truth labels.json")->required();
-  segment->add_option("--result", result_path, "segment or stairs JSON to score")->required();
-  segment->add_flag("--json", json, "Print the metrics as JSON");
-  segment->add_option("-o,--output", output, "Also write the JSON metrics to this file");
-
-  double min_iou = 0.3;
   CLI::App* gaze = app.add_subcommand(
       "gaze", "Fixations: true/false positives, recall and precision by temporal IoU");
-  gaze->add_option("--labels", labels_path, "Ground-truth labels.json")->required();
-  gaze->add_option("--result", result_path, "fixations JSON to score")->required();
-  gaze->add_option("--min-iou", min_iou, "Temporal IoU for a detection to count")
-      ->capture_default_str();
-  gaze->add_flag("--json", json, "Print the metrics as JSON");
-  gaze->add_option("-o,--output", output, "Also write the JSON metrics to this file");
-
   CLI::App* fastforward = app.add_subcommand(
       "fastforward", "Selected frames: achieved speed-up, and shakiness against uniform sampling");
-  fastforward->add_option("--gt", gt_path, "Ground-truth trajectory, one pose a frame")->required();
-  fastforward->add_option("--result", result_path, "fastforward JSON to score")->required();
-  fastforward->add_flag("--json", json, "Print the metrics as JSON");
-  fastforward->add_option("-o,--output", output, "Also write the JSON metrics to this file");
-
+  AddScoreOptions(segment, gaze, fastforward, &options);
   if (const int code = Parse(app, argc, argv); code >= 0) return code;
-  if (segment->parsed()) return RunEvalClassification(labels_path, result_path, json, output);
-  if (gaze->parsed()) return RunEvalGaze(labels_path, result_path, min_iou, json, output);
-  if (fastforward->parsed()) return RunEvalFastForward(gt_path, result_path, json, output);
-  options.align_scale = !no_scale;
-  if (traj->parsed()) return RunEvalTrajectory(gt_path, est_path, options, json, output, plot);
+
+  if (segment->parsed()) {
+    return EvalAndWrite(
+        "eval segment", EvaluateClassificationFiles(options),
+        [&](const ClassificationEvalResult& r) { return EmitClassificationEval(options, &r); });
+  }
+  if (gaze->parsed()) {
+    return EvalAndWrite("eval gaze", EvaluateGazeFiles(options),
+                        [&](const GazeEvalResult& r) { return EmitGazeEval(options, r); });
+  }
+  if (fastforward->parsed()) {
+    return EvalAndWrite(
+        "eval fastforward", EvaluateFastForwardFiles(options),
+        [&](const FastForwardEvalResult& r) { return EmitFastForwardEval(options, &r); });
+  }
+  options.trajectory.align_scale = !no_scale;
+  if (traj->parsed()) {
+    return EvalAndWrite(
+        "eval traj", EvaluateTrajectoryFiles(options),
+        [&](const TrajectoryEvalResult& r) { return WriteTrajectoryEval(options, r); });
+  }
   return kExitUsage;
 }
 
