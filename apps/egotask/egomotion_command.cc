@@ -26,6 +26,31 @@ void PrintTum(const Trajectory& trajectory) {
   }
 }
 
+// The trajectory (-o, or stdout) and the summary (--json, or beside -o).
+Status WriteEgomotionResults(const std::string& output, std::string summary_path,
+                             TrajectoryRun* run) {
+  TrajectorySummary& summary = run->summary;
+  summary.trajectory = output.empty() ? "-" : output;
+  if (output.empty()) {
+    PrintTum(run->trajectory);
+  } else {
+    EGO_RETURN_IF_ERROR(WriteTumTrajectory(output, run->trajectory));
+  }
+  if (summary_path.empty() && !output.empty()) summary_path = TrajectorySummaryPathFor(output);
+  if (!summary_path.empty()) EGO_RETURN_IF_ERROR(WriteTrajectorySummaryJson(summary_path, summary));
+  return Status::Ok();
+}
+
+// "<engine report> in T s (F frames/s)", and whether it stopped early.
+std::string EgomotionBriefReport(const TrajectoryRun& run) {
+  char line[400];
+  std::snprintf(line, sizeof(line), "%s in %.1f s (%.1f frames/s)%s",
+                run.engine.BriefReport().c_str(), run.elapsed_s,
+                run.frames_processed / std::max(run.elapsed_s, 1e-9),
+                run.summary.partial ? "; stopped early, trajectory marked partial" : "");
+  return line;
+}
+
 }  // namespace
 
 int RunEgomotion(int argc, char** argv) {
@@ -53,26 +78,10 @@ int RunEgomotion(int argc, char** argv) {
     return ComputeTrajectory(input, options);
   }();
   if (!run.ok()) return Fail(kCommand, run.status());
-  TrajectorySummary& summary = run->summary;
-  summary.trajectory = output.empty() ? "-" : output;
-
-  if (output.empty()) {
-    PrintTum(run->trajectory);
-  } else {
-    const Status written = WriteTumTrajectory(output, run->trajectory);
-    if (!written.ok()) return Fail(kCommand, written);
+  if (Status written = WriteEgomotionResults(output, summary_path, &*run); !written.ok()) {
+    return Fail(kCommand, written);
   }
-  if (summary_path.empty() && !output.empty()) summary_path = TrajectorySummaryPathFor(output);
-  if (!summary_path.empty()) {
-    const Status written = WriteTrajectorySummaryJson(summary_path, summary);
-    if (!written.ok()) return Fail(kCommand, written);
-  }
-  char line[400];
-  std::snprintf(line, sizeof(line), "%s in %.1f s (%.1f frames/s)%s",
-                run->engine.BriefReport().c_str(), run->elapsed_s,
-                run->frames_processed / std::max(run->elapsed_s, 1e-9),
-                summary.partial ? "; stopped early, trajectory marked partial" : "");
-  EGO_LOG(kInfo) << line;
+  EGO_LOG(kInfo) << EgomotionBriefReport(*run);
   if (StopRequested()) return kExitCancelled;
   return kExitOk;
 }
