@@ -2,7 +2,10 @@
 
 namespace ego::cli {
 
-// One function per subcommand (STYLE.md, 13). argv[0] is the subcommand's name.
+// One function per subcommand: parses argv (argv[0] is the subcommand's
+// name) into the command's options struct and runs its pipeline, declared
+// in the command's header (gaze_command.h, activity_command.h, ...) for tests
+// and other callers. Returns the exit code (cli_common.h).
 int RunProbe(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunSynth(int argc, char** argv);
