@@ -71,11 +71,11 @@ RunResult RunScenario(const std::string& name, int frames, uint64_t seed, bool b
   render_options.seed = seed;
   const synth::HeadTrajectory& path = scenario->trajectory;
   const auto world_from_cam_at = [&](double time_s) {
-    synth::RigidPose pose = path.WorldFromCamAt(time_s);
+    SE3d pose = path.WorldFromCamAt(time_s);
     if (extra_yaw.radians) {
-      pose.rotation =
-          pose.rotation *
+      const Eigen::Matrix3d yaw =
           Eigen::AngleAxisd(extra_yaw.radians(time_s), Eigen::Vector3d::UnitY()).toRotationMatrix();
+      pose = SE3d(Eigen::Quaterniond(pose.rotation().matrix() * yaw), pose.translation());
     }
     return pose;
   };
@@ -110,8 +110,7 @@ RunResult RunScenario(const std::string& name, int frames, uint64_t seed, bool b
     EXPECT_TRUE(in.good()) << "frame " << i << " of " << recipe << " is missing";
     const bool blank = i >= blank_begin && i < blank_end;
     (*estimator)->Process(blank ? cv::Mat::zeros(image.size(), CV_8UC1) : image.clone(), t, i);
-    const synth::RigidPose pose = world_from_cam_at(t);
-    truth.push_back({t, SE3d(pose.rotation, pose.translation)});
+    truth.push_back({t, world_from_cam_at(t)});
   }
   std::vector<TimedPose> estimate;
   for (const FrameEstimate& e : (*estimator)->Finish()) {

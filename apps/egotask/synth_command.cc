@@ -424,18 +424,18 @@ Status Synthesize(const SynthArgs& args, bool verbose_progress, Timing* timing) 
     if (args.depth && !cv::imwrite(FramePath(dir / "depth", i), DepthToMillimetres(frame.depth))) {
       return NotFoundError("cannot write " + FramePath(dir / "depth", i));
     }
-    const synth::RigidPose world_from_cam = pose_at(t);
+    const SE3d world_from_cam = pose_at(t);
     TrajectoryPose pose;
     pose.timestamp_s = t;
     // q and -q are the same rotation; keeping consecutive quaternions in one
     // hemisphere makes the file's columns smooth for plots and tools.
-    Eigen::Quaterniond rotation = world_from_cam.rotation.normalized();
+    Eigen::Quaterniond rotation = world_from_cam.rotation().quaternion().normalized();
     if (!groundtruth.poses.empty() &&
         groundtruth.poses.back().world_from_cam.rotation().quaternion().coeffs().dot(
             rotation.coeffs()) < 0.0) {
       rotation.coeffs() = -rotation.coeffs();
     }
-    pose.world_from_cam = SE3d(rotation, world_from_cam.translation);
+    pose.world_from_cam = SE3d(rotation, world_from_cam.translation());
     groundtruth.poses.push_back(pose);
     progress.Update(i + 1);
   }

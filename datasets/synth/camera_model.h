@@ -12,7 +12,14 @@ namespace ego::synth {
 //   theta = atan2(|(x, y)|, z),  theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4
 //   theta^8), u = fx * theta_d * x / r + cx,  v = fy * theta_d * y / r + cy,   r = |(x, y)|.
 // Pixel centres are at integer coordinates (OpenCV convention): pixel (0, 0)
-// covers [-0.5, 0.5]^2. To be replaced by core/camera's models.
+// covers [-0.5, 0.5]^2.
+//
+// The same math as core/camera's PinholeCamera and EquidistantCamera (the
+// tests check that they agree), kept separate because the renderer's rays
+// and pixel footprints are computed from it: core's Unproject evaluates in
+// another order and stops Newton at 1e-13 rad instead of 1e-15, which moves
+// the last bits of about a fifth of the rays, and through them rendered
+// bytes of every synthetic video.
 struct SynthCamera {
   enum class Model { kPinhole, kFisheye };
 

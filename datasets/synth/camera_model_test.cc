@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/camera/equidistant_camera.h"
+#include "core/camera/pinhole_camera.h"
+
 namespace ego::synth {
 namespace {
 
@@ -52,6 +55,42 @@ TEST(CameraModelTest, PinholeRoundTripsAndMatchesTheFormula) {
   ASSERT_TRUE(camera.Unproject(pixel, &back));
   EXPECT_NEAR((back - point.normalized()).norm(), 0.0, 1e-12);
   EXPECT_FALSE(camera.Project(Eigen::Vector3d(0.0, 0.0, -1.0), &pixel));
+}
+
+// The generator's camera is the math of core's pinhole and equidistant
+// models: with the same parameters, projections and rays agree to rounding
+// (the last bits differ, which is why the renderer keeps its own camera: see
+// camera_model.h).
+TEST(CameraModelTest, AgreesWithCoreModelsOfTheSameParameters) {
+  for (const bool fisheye : {true, false}) {
+    const SynthCamera camera =
+        fisheye ? SynthCamera::Fisheye(640, 480, 110.0) : SynthCamera::Pinhole(640, 480, 110.0);
+    EquidistantCamera::Params params;
+    params << camera.fx, camera.fy, camera.cx, camera.cy, camera.k[0], camera.k[1], camera.k[2],
+        camera.k[3];
+    const EquidistantCamera core_fisheye(camera.width, camera.height, params);
+    const PinholeCamera core_pinhole(camera.width, camera.height, camera.fx, camera.fy, camera.cx,
+                                     camera.cy);
+    int tested = 0;
+    for (int y = 0; y < camera.height; y += 7) {
+      for (int x = 0; x < camera.width; x += 7) {
+        const Eigen::Vector2d pixel(x, y);
+        Eigen::Vector3d ray, core_ray;
+        ASSERT_TRUE(camera.Unproject(pixel, &ray));
+        ASSERT_TRUE(fisheye ? core_fisheye.Unproject(pixel, &core_ray)
+                            : core_pinhole.Unproject(pixel, &core_ray));
+        EXPECT_NEAR((ray - core_ray).norm(), 0.0, 1e-12) << x << ", " << y;
+        const Eigen::Vector3d point = 2.5 * ray;
+        Eigen::Vector2d projected, core_projected;
+        ASSERT_TRUE(camera.Project(point, &projected));
+        ASSERT_TRUE(fisheye ? core_fisheye.Project(point, &core_projected)
+                            : core_pinhole.Project(point, &core_projected));
+        EXPECT_NEAR((projected - core_projected).norm(), 0.0, 1e-9) << x << ", " << y;
+        ++tested;
+      }
+    }
+    EXPECT_GT(tested, 6000);
+  }
 }
 
 TEST(CameraModelTest, CheckRejectsFisheyeCornersBeyondTheModel) {

@@ -195,22 +195,19 @@ HeadTrajectory::Sample HeadTrajectory::Interpolate(double time_s) const {
   return out;
 }
 
-RigidPose HeadTrajectory::FreeHeadPose(const Sample& sample) const {
+SE3d HeadTrajectory::FreeHeadPose(const Sample& sample) const {
   const Eigen::Matrix3d rotation = HeadRotation(sample.yaw, sample.pitch_down, sample.roll);
-  RigidPose pose;
-  pose.rotation = Eigen::Quaterniond(rotation);
-  pose.translation = sample.neck_in_world + rotation * kNeckToCamInCam;
-  return pose;
+  return SE3d(Eigen::Quaterniond(rotation), sample.neck_in_world + rotation * kNeckToCamInCam);
 }
 
-RigidPose HeadTrajectory::PoseWithFixations(const Sample& sample, double time_s) const {
-  RigidPose pose = FreeHeadPose(sample);
+SE3d HeadTrajectory::PoseWithFixations(const Sample& sample, double time_s) const {
+  SE3d pose = FreeHeadPose(sample);
   for (const Fixation& f : fixations_) {
     const double w = FixationWeight(f, time_s);
     if (w <= 0.0) continue;
     // The camera position depends on the head rotation through the neck
     // offset; a few fixed-point steps put the optical axis on the target.
-    Eigen::Vector3d cam = pose.translation;
+    Eigen::Vector3d cam = pose.translation();
     Eigen::Matrix3d look = Eigen::Matrix3d::Identity();
     for (int i = 0; i < 4; ++i) {
       look = LookAt(f.target_in_world - cam);
@@ -221,14 +218,14 @@ RigidPose HeadTrajectory::PoseWithFixations(const Sample& sample, double time_s)
     const double ay = tremor_rad_ * std::sin(2.0 * M_PI * 2.3 * time_s + 2.0 * phase);
     look = look * Eigen::AngleAxisd(ax, Eigen::Vector3d::UnitX()).toRotationMatrix() *
            Eigen::AngleAxisd(ay, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    pose.rotation = pose.rotation.slerp(w, Eigen::Quaterniond(look)).normalized();
-    pose.translation = sample.neck_in_world + pose.rotation * kNeckToCamInCam;
+    const SO3d rotation(pose.rotation().quaternion().slerp(w, Eigen::Quaterniond(look)));
+    pose = SE3d(rotation, sample.neck_in_world + rotation * kNeckToCamInCam);
     break;  // fixations are at least 1.5 s apart, so at most one is active
   }
   return pose;
 }
 
-RigidPose HeadTrajectory::WorldFromCamAt(double time_s) const {
+SE3d HeadTrajectory::WorldFromCamAt(double time_s) const {
   return PoseWithFixations(Interpolate(time_s), time_s);
 }
 
@@ -512,7 +509,7 @@ StatusOr<HeadTrajectory> GenerateHeadMotion(const World& world, const std::vecto
   for (const FixationWindow& w : windows) {
     const double t0 = w.start_s;
     const HeadTrajectory::Sample at_start = traj.Interpolate(t0);
-    const Eigen::Vector3d eye = traj.FreeHeadPose(at_start).translation;
+    const Eigen::Vector3d eye = traj.FreeHeadPose(at_start).translation();
     bool placed = false;
     for (int attempt = 0; attempt < 40 && !placed; ++attempt) {
       const double yaw = at_start.heading + fixation_rng.Uniform(-40.0, 40.0) * kDeg;
@@ -529,7 +526,7 @@ StatusOr<HeadTrajectory> GenerateHeadMotion(const World& world, const std::vecto
       for (int j = 0; j <= 10 && visible; ++j) {
         const double t = Lerp(t0 - 0.35, w.end_s, j / 10.0);
         const HeadTrajectory::Sample sample = traj.Interpolate(t);
-        const Eigen::Vector3d cam = traj.FreeHeadPose(sample).translation;
+        const Eigen::Vector3d cam = traj.FreeHeadPose(sample).translation();
         const Eigen::Vector3d to_target = target - cam;
         const double distance = to_target.norm();
         const double bearing = std::atan2(to_target.y(), to_target.x()) - sample.heading;

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 
 #include "core/base/status.h"
-#include "datasets/synth/pose.h"
+#include "core/geometry/se3.h"
 #include "datasets/synth/scene.h"
 
 namespace ego::synth {
@@ -102,8 +102,8 @@ struct Glance {
 // OpenCV's (x right, y down, z forward).
 class HeadTrajectory {
  public:
-  RigidPose WorldFromCamAt(double time_s) const;
-  RigidPose WorldFromCam(int frame) const { return WorldFromCamAt(FrameTime(frame)); }
+  SE3d WorldFromCamAt(double time_s) const;
+  SE3d WorldFromCam(int frame) const { return WorldFromCamAt(FrameTime(frame)); }
   double FrameTime(int frame) const { return frame / fps_; }
 
   int num_frames() const { return num_frames_; }
@@ -131,8 +131,8 @@ class HeadTrajectory {
     int activity = 0;
   };
   Sample Interpolate(double time_s) const;
-  RigidPose FreeHeadPose(const Sample& sample) const;
-  RigidPose PoseWithFixations(const Sample& sample, double time_s) const;
+  SE3d FreeHeadPose(const Sample& sample) const;
+  SE3d PoseWithFixations(const Sample& sample, double time_s) const;
 
   double fps_ = 30.0;
   int num_frames_ = 0;

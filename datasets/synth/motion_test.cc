@@ -26,7 +26,7 @@ Scenario Build(const std::string& name, int frames, uint64_t seed = 1) {
 
 // Azimuth of the optical axis relative to the walking direction (radians).
 double RelativeYaw(const HeadTrajectory& traj, double t) {
-  const Eigen::Vector3d axis = traj.WorldFromCamAt(t).rotation * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d axis = traj.WorldFromCamAt(t).rotation() * Eigen::Vector3d::UnitZ();
   return std::remainder(std::atan2(axis.y(), axis.x()) - traj.BodyHeadingAt(t), 2.0 * M_PI);
 }
 
@@ -71,8 +71,8 @@ TEST(MotionTest, WalkingHasBobAtStepFrequencyAndSpeedInRange) {
       double mean = 0.0;
       int n = 0;
       for (double u = t - 0.5; u < t + 0.5; u += 0.02, ++n)
-        mean += traj.WorldFromCamAt(u).translation.z();
-      z.push_back(traj.WorldFromCamAt(t).translation.z() - mean / n);
+        mean += traj.WorldFromCamAt(u).translation().z();
+      z.push_back(traj.WorldFromCamAt(t).translation().z() - mean / n);
     }
     int crossings = 0;
     for (size_t i = 1; i < z.size(); ++i) crossings += (z[i - 1] < 0.0) != (z[i] < 0.0);
@@ -82,8 +82,8 @@ TEST(MotionTest, WalkingHasBobAtStepFrequencyAndSpeedInRange) {
       const auto [lo, hi] = std::minmax_element(z.begin() + i, z.begin() + i + 100);
       p2p.push_back(*hi - *lo);
     }
-    const Eigen::Vector3d a = traj.WorldFromCamAt(t0).translation,
-                          b = traj.WorldFromCamAt(t0 + 3.0).translation;
+    const Eigen::Vector3d a = traj.WorldFromCamAt(t0).translation(),
+                          b = traj.WorldFromCamAt(t0 + 3.0).translation();
     speeds.push_back((b - a).head<2>().norm() / 3.0);
   }
   ASSERT_GE(frequencies.size(), 3u) << "too few steady stretches";
@@ -147,8 +147,8 @@ TEST(MotionTest, GlancesAreQuickAndComeBack) {
     double peak = 0.0;
     const double dt = 0.002;
     for (double t = g.start_s; t < g.start_s + g.rise_s; t += dt) {
-      const Eigen::Quaterniond a = traj.WorldFromCamAt(t).rotation,
-                               b = traj.WorldFromCamAt(t + dt).rotation;
+      const Eigen::Quaterniond a = traj.WorldFromCamAt(t).rotation().quaternion(),
+                               b = traj.WorldFromCamAt(t + dt).rotation().quaternion();
       peak = std::max(peak, a.angularDistance(b) / dt * kRad);
     }
     EXPECT_GE(peak, 150.0) << g.start_s;
@@ -187,7 +187,7 @@ TEST(MotionTest, MixedDayHasEveryActivityStillStopsStairsAndFixations) {
       continue;
     }
     const double moved =
-        (traj.WorldFromCam(i + 15).translation - traj.WorldFromCam(i).translation).norm();
+        (traj.WorldFromCam(i + 15).translation() - traj.WorldFromCam(i).translation()).norm();
     EXPECT_LT(moved / 0.5, 0.1) << "frame " << i;
   }
 
@@ -206,7 +206,7 @@ TEST(MotionTest, MixedDayHasEveryActivityStillStopsStairsAndFixations) {
   }
   ASSERT_GT(last - first, 30);
   const double rise =
-      traj.WorldFromCam(last).translation.z() - traj.WorldFromCam(first).translation.z();
+      traj.WorldFromCam(last).translation().z() - traj.WorldFromCam(first).translation().z();
   EXPECT_NEAR(rise, up.steps * up.rise_m, 0.12);
   // Each tread takes one step: the rise per step period is the step rise.
   const double seconds = (last - first) / traj.fps();
@@ -218,9 +218,9 @@ TEST(MotionTest, MixedDayHasEveryActivityStillStopsStairsAndFixations) {
     EXPECT_GE(f.end_s - f.start_s, 1.5);
     EXPECT_LE(f.end_s - f.start_s, 4.0);
     for (int i = f.start_frame; i <= f.end_frame; ++i) {
-      const RigidPose pose = traj.WorldFromCam(i);
-      const Eigen::Vector3d axis = pose.rotation * Eigen::Vector3d::UnitZ();
-      const Eigen::Vector3d to_target = (f.target_in_world - pose.translation).normalized();
+      const SE3d pose = traj.WorldFromCam(i);
+      const Eigen::Vector3d axis = pose.rotation() * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d to_target = (f.target_in_world - pose.translation()).normalized();
       EXPECT_LT(std::acos(std::min(1.0, axis.dot(to_target))) * kRad, 1.0) << "fixation " << f.id;
       EXPECT_EQ(traj.labels()[static_cast<size_t>(i)].fixation_id, f.id);
     }
@@ -255,17 +255,17 @@ TEST(MotionTest, PoseIsSmoothAndDeterministic) {
                  c = Build("corridor_walk", 300, 6);
   double max_step = 0.0, different = 0.0;
   for (int i = 0; i < 300; ++i) {
-    const RigidPose pa = a.trajectory.WorldFromCam(i), pb = b.trajectory.WorldFromCam(i);
-    EXPECT_EQ((pa.translation - pb.translation).norm(), 0.0);
-    EXPECT_EQ(pa.rotation.angularDistance(pb.rotation), 0.0);
+    const SE3d pa = a.trajectory.WorldFromCam(i), pb = b.trajectory.WorldFromCam(i);
+    EXPECT_EQ((pa.translation() - pb.translation()).norm(), 0.0);
+    EXPECT_EQ(pa.rotation().quaternion().angularDistance(pb.rotation().quaternion()), 0.0);
     different =
-        std::max(different, (pa.translation - c.trajectory.WorldFromCam(i).translation).norm());
+        std::max(different, (pa.translation() - c.trajectory.WorldFromCam(i).translation()).norm());
     if (i > 0)
-      max_step = std::max(max_step,
-                          (pa.translation - a.trajectory.WorldFromCam(i - 1).translation).norm());
-    EXPECT_NEAR(pa.rotation.norm(), 1.0, 1e-12);
+      max_step = std::max(
+          max_step, (pa.translation() - a.trajectory.WorldFromCam(i - 1).translation()).norm());
+    EXPECT_NEAR(pa.rotation().quaternion().norm(), 1.0, 1e-12);
     // Eye height above the floor.
-    EXPECT_NEAR(pa.translation.z(), 1.6, 0.1);
+    EXPECT_NEAR(pa.translation().z(), 1.6, 0.1);
   }
   EXPECT_LT(max_step, 0.1);  // no jumps: under 3 m/s between frames
   EXPECT_GT(different, 0.01);

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <random>
 
+#include "core/base/random.h"
+
 namespace ego::synth {
 
 // Random numbers that are the same on every platform and library version:
@@ -38,16 +40,10 @@ class Rng {
   std::mt19937_64 engine_;
 };
 
-// SplitMix64 finalizer: a stateless hash for per-pixel and per-lattice-point
-// randomness, which keeps results independent of evaluation order (threads).
-inline uint64_t Mix64(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-inline uint64_t HashCombine(uint64_t a, uint64_t b) { return Mix64(a ^ Mix64(b)); }
+// A stateless hash of two words (SplitMix64, core/base/random.h) for
+// per-pixel and per-lattice-point randomness, which keeps results
+// independent of evaluation order (threads).
+inline uint64_t HashCombine(uint64_t a, uint64_t b) { return SplitMix64(a ^ SplitMix64(b)); }
 
 // Uniform in [0, 1) from a hash value.
 inline double HashToUnit(uint64_t h) { return static_cast<double>(h >> 11) * 0x1.0p-53; }

@@ -217,11 +217,11 @@ float ShadeSample(const Scene& scene, const SampleHit& sample) {
 
 }  // namespace
 
-void Renderer::RenderPass(const RigidPose& world_from_cam, float weight, cv::Mat1f* radiance_sum,
+void Renderer::RenderPass(const SE3d& world_from_cam, float weight, cv::Mat1f* radiance_sum,
                           cv::Mat1f* depth) {
   const int w = camera_.width, h = camera_.height;
-  const Eigen::Matrix3d rotation = world_from_cam.rotation.toRotationMatrix();
-  const Eigen::Vector3d origin = world_from_cam.translation;
+  const Eigen::Matrix3d rotation = world_from_cam.rotation().matrix();
+  const Eigen::Vector3d origin = world_from_cam.translation();
   const bool centre_is_sample = options_.supersampling == 1;
   const size_t spp = static_cast<size_t>(samples_per_pixel_);
   pool_->Run(h, [&](int row_begin, int row_end) {
@@ -273,8 +273,7 @@ void Renderer::RenderPass(const RigidPose& world_from_cam, float weight, cv::Mat
   });
 }
 
-void Renderer::RenderRadiance(const RigidPose& world_from_cam, cv::Mat1f* radiance,
-                              cv::Mat1f* depth) {
+void Renderer::RenderRadiance(const SE3d& world_from_cam, cv::Mat1f* radiance, cv::Mat1f* depth) {
   radiance->create(camera_.height, camera_.width);
   radiance->setTo(0.0f);
   if (depth) depth->create(camera_.height, camera_.width);
@@ -347,7 +346,7 @@ RenderedFrame Renderer::RenderFrame(const PoseAtTime& world_from_cam_at, double 
   return frame;
 }
 
-RenderedFrame Renderer::RenderFrame(const RigidPose& world_from_cam, double time_s,
+RenderedFrame Renderer::RenderFrame(const SE3d& world_from_cam, double time_s,
                                     int64_t frame_index) {
   return RenderFrame([&](double) { return world_from_cam; }, time_s, frame_index);
 }

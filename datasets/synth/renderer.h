@@ -8,8 +8,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/geometry/se3.h"
 #include "datasets/synth/camera_model.h"
-#include "datasets/synth/pose.h"
 #include "datasets/synth/scene.h"
 
 namespace ego::synth {
@@ -47,7 +47,7 @@ struct RenderedFrame {
 };
 
 // world_from_cam at a time (seconds): how motion blur asks for sub-frame poses.
-using PoseAtTime = std::function<RigidPose(double time_s)>;
+using PoseAtTime = std::function<SE3d(double time_s)>;
 
 namespace internal {
 class RowPool;
@@ -65,7 +65,7 @@ class Renderer {
 
   // Linear radiance in [0, 1] (no imaging effects) and depth (may be null)
   // for one pose.
-  void RenderRadiance(const RigidPose& world_from_cam, cv::Mat1f* radiance, cv::Mat1f* depth);
+  void RenderRadiance(const SE3d& world_from_cam, cv::Mat1f* radiance, cv::Mat1f* depth);
 
   // A camera frame at `time_s`: blur over the shutter (sub-frame poses from
   // `world_from_cam_at`), vignetting, exposure drift, sensor noise (seeded by
@@ -74,7 +74,7 @@ class Renderer {
                             int64_t frame_index);
 
   // The same for a fixed pose (no blur).
-  RenderedFrame RenderFrame(const RigidPose& world_from_cam, double time_s, int64_t frame_index);
+  RenderedFrame RenderFrame(const SE3d& world_from_cam, double time_s, int64_t frame_index);
 
   // Gain of the exposure drift at a time (1 when the drift is off).
   double ExposureGain(double time_s) const;
@@ -83,7 +83,7 @@ class Renderer {
   const RenderOptions& options() const { return options_; }
 
  private:
-  void RenderPass(const RigidPose& world_from_cam, float weight, cv::Mat1f* radiance_sum,
+  void RenderPass(const SE3d& world_from_cam, float weight, cv::Mat1f* radiance_sum,
                   cv::Mat1f* depth);
   void Finish(const cv::Mat1f& radiance, double time_s, int64_t frame_index, cv::Mat1b* image);
 

@@ -40,7 +40,7 @@ TEST(RendererTest, BoxEdgesLandWherePinholeProjectsThem) {
   options.supersampling = 4;  // area coverage: the 50 % level crossing is the true edge
   const SynthCamera camera = SynthCamera::Pinhole(320, 240, 70.0);
   Renderer renderer(scene, camera, options);
-  const RenderedFrame frame = renderer.RenderFrame(RigidPose{}, 0.0, 0);
+  const RenderedFrame frame = renderer.RenderFrame(SE3d(), 0.0, 0);
   Eigen::Vector2d corner;
   ASSERT_TRUE(camera.Project(Eigen::Vector3d(-0.3, -0.2, 4.0), &corner));
   const double mid = 0.5 * (255.0 * 0.1 + 255.0);
@@ -70,11 +70,11 @@ TEST(RendererTest, BoxEdgesLandWhereFisheyeProjectsThem) {
   const SynthCamera camera = SynthCamera::Fisheye(320, 240, 110.0);
   Renderer renderer(scene, camera, CleanOptions(2));
   // Rotate the camera so the box sits off-centre, where distortion is strong.
-  RigidPose world_from_cam;
-  world_from_cam.rotation = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()) *
-                            Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX());
+  const SE3d world_from_cam(Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()) *
+                                               Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX())),
+                            Eigen::Vector3d::Zero());
   const RenderedFrame frame = renderer.RenderFrame(world_from_cam, 0.0, 0);
-  const RigidPose cam_from_world = world_from_cam.Inverse();
+  const SE3d cam_from_world = world_from_cam.inverse();
   int checked = 0;
   // Points along the top and left edges: 1.5 px inside is bright, 1.5 px outside dark.
   for (double f = 0.05; f <= 0.95; f += 0.05) {
@@ -131,8 +131,8 @@ TEST(RendererTest, DepthAndTruePoseWarpOneFrameOntoTheNext) {
   int k = 0;
   double largest = 0.0;
   for (int i = 0; i < 100; ++i) {
-    const double angle = trajectory.WorldFromCam(i).rotation.angularDistance(
-        trajectory.WorldFromCam(i + 1).rotation);
+    const double angle = AngularDistance(trajectory.WorldFromCam(i).rotation(),
+                                         trajectory.WorldFromCam(i + 1).rotation());
     if (angle > largest) {
       largest = angle;
       k = i;
@@ -146,8 +146,7 @@ TEST(RendererTest, DepthAndTruePoseWarpOneFrameOntoTheNext) {
       renderer.RenderFrame(trajectory.WorldFromCam(k), trajectory.FrameTime(k), k);
   const RenderedFrame b =
       renderer.RenderFrame(trajectory.WorldFromCam(k + 1), trajectory.FrameTime(k + 1), k + 1);
-  const RigidPose next_from_this =
-      trajectory.WorldFromCam(k + 1).Inverse() * trajectory.WorldFromCam(k);
+  const SE3d next_from_this = trajectory.WorldFromCam(k + 1).inverse() * trajectory.WorldFromCam(k);
   double warp_error = 0.0, identity_error = 0.0;
   int count = 0;
   for (int y = 0; y < 240; ++y) {

@@ -7,6 +7,7 @@
 #include <functional>
 #include <thread>
 
+#include "core/base/random.h"
 #include "datasets/synth/random.h"
 
 namespace ego::synth {
@@ -237,7 +238,7 @@ cv::Mat1f MakeFacade(int size, double tile_m, uint64_t seed, TextureKind style) 
   const bool wide = style == TextureKind::kFacadePanels;
   const double wx0 = wide ? 0.55 : 1.25, wx1 = wide ? 3.55 : 2.85;
   const double wy0 = 0.95, wy1 = 2.85;
-  const double base_tone = 0.45 + 0.25 * HashToUnit(Mix64(seed + 7));
+  const double base_tone = 0.45 + 0.25 * HashToUnit(SplitMix64(seed + 7));
   return FillTexture(size, tile_m, [&](double u, double v) {
     const double ut = u / tile_m, vt = v / tile_m;
     const double bu = std::fmod(u, bay), bv = std::fmod(v, bay);
@@ -456,7 +457,7 @@ cv::Mat1f MakeMetal(int size, double tile_m, uint64_t seed) {
 cv::Mat1f MakeCar(int size, double tile_m, uint64_t seed) {
   const Fbm mottle(4, 4, 0.5, size, seed);
   const Fbm reflection(8, 2, 0.5, size, seed + 1);
-  const double paint = 0.25 + 0.55 * HashToUnit(Mix64(seed + 2));
+  const double paint = 0.25 + 0.55 * HashToUnit(SplitMix64(seed + 2));
   return FillTexture(size, tile_m, [&](double u, double v) {
     const double ut = u / tile_m, vt = v / tile_m;
     double a = paint + 0.03 * mottle.Eval(ut, vt) + 0.05 * (v - 0.7);
