@@ -235,10 +235,9 @@ Activity HeadTrajectory::ActivityAt(double time_s) const {
 double HeadTrajectory::BodyHeadingAt(double time_s) const { return Interpolate(time_s).heading; }
 double HeadTrajectory::BodySpeedAt(double time_s) const { return Interpolate(time_s).speed; }
 
-StatusOr<HeadTrajectory> GenerateHeadMotion(const World& world, const std::vector<Episode>& plan,
-                                            const HeadMotionOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("head motion: " + why);
+namespace {
+
+Status ValidatePlan(const std::vector<Episode>& plan) {
   for (size_t i = 0; i + 1 < plan.size(); ++i) {
     if (plan[i].activity == Activity::kStairs && plan[i + 1].activity == Activity::kStationary) {
       return InvalidArgumentError(
@@ -251,319 +250,461 @@ StatusOr<HeadTrajectory> GenerateHeadMotion(const World& world, const std::vecto
     }
     if (e.fixations < 0) return InvalidArgumentError("head motion: negative fixation count");
   }
-  const WalkRoute& route = world.route;
-  const double path_length = route.path.length();
-  if (!(path_length > 1.0)) return InvalidArgumentError("head motion: the world has no route");
+  return Status::Ok();
+}
 
-  HeadTrajectory traj;
-  traj.fps_ = options.fps;
-  traj.num_frames_ = options.num_frames;
-  traj.rate_ = options.sample_rate_hz;
-  traj.seed_ = options.seed;
-  traj.tremor_rad_ = options.fixation_tremor_deg * kDeg;
-  Rng root(options.seed);
-  Rng body_rng(root.Fork()), sweep_rng(root.Fork()), glance_rng(root.Fork()),
-      fixation_rng(root.Fork()), noise_rng(root.Fork());
+}  // namespace
 
-  const double dt = 1.0 / options.sample_rate_hz;
-  const double duration = options.num_frames / options.fps + 1.0;  // margin for the shutter
-  const size_t n = static_cast<size_t>(std::ceil(duration * options.sample_rate_hz)) + 2;
-  traj.samples_.resize(n);
-  std::vector<double> step_phase(n), bob_weight(n), stairs_near(n);
+// The steps of GenerateHeadMotion in the order they run: the body along the
+// route (pass A), fixation windows, glances, head angles (pass B), fixation
+// targets, labels. Each step draws from its own random stream, forked from
+// the seed in a fixed order, so that adding draws to one step does not
+// shift the numbers of another.
+class HeadMotionBuilder {
+ public:
+  HeadMotionBuilder(const World& world, const std::vector<Episode>& plan,
+                    const HeadMotionOptions& options);
 
-  // ---- Pass A: the body along the route, episode by episode. ----
+  HeadTrajectory Build();
+
+ private:
   struct Gait {
     double speed, step_frequency, bob, sway;
   };
-  auto draw_gait = [&]() {
-    return Gait{body_rng.Uniform(options.walk_speed_min, options.walk_speed_max),
-                body_rng.Uniform(options.step_frequency_min, options.step_frequency_max),
-                body_rng.Uniform(options.bob_min_m, options.bob_max_m),
-                body_rng.Uniform(options.sway_min_m, options.sway_max_m)};
+  // Pass A's per-sample rates: how far the body moves and how fast it steps.
+  struct BodyStep {
+    double speed, step_length;
   };
-  auto plan_at = [&](size_t index) {
-    if (plan.empty()) return Episode{Activity::kTransit, 1e9, 0};
-    return plan[index % plan.size()];
-  };
-  const double stairs_speed = 0.28 * options.stairs_step_frequency;
-  const Wander sway_x = MakeWander(&body_rng, 0.008, 0.1, 0.3);
-  const Wander sway_y = MakeWander(&body_rng, 0.008, 0.1, 0.3);
-  size_t episode_index = 0;
-  Episode episode = plan_at(0);
-  Episode previous{Activity::kTransit, 0.0, 0};
-  double episode_start = 0.0;
-  Gait gait = draw_gait(), previous_gait = gait;
-  int stairs_target = -1;  // flight an ongoing stairs episode walks to
-  auto start_stairs = [&](double s) {
-    stairs_target = -1;
-    for (size_t f = 0; f < route.flights.size(); ++f) {
-      if (route.flights[f].s_end > s + 0.5) {
-        stairs_target = static_cast<int>(f);
-        break;
-      }
-    }
-    if (stairs_target < 0) {
-      EGO_LOG(kWarning) << "synth: no stair flight ahead; the stairs episode walks on";
-    }
-  };
-  if (episode.activity == Activity::kStairs) start_stairs(0.0);
-  double s = 0.0, phase = 0.0;
-  for (size_t k = 0; k < n; ++k) {
-    const double t = k * dt;
-    const double elapsed = t - episode_start;
-    bool done = false;
-    if (episode.activity == Activity::kStairs) {
-      done = stairs_target >= 0 ? s > route.flights[static_cast<size_t>(stairs_target)].s_end + 0.5
-                                : elapsed >= 10.0;
-    } else {
-      done = elapsed >= episode.duration_s;
-    }
-    if (done) {
-      Episode executed = episode;
-      executed.duration_s = elapsed;
-      traj.executed_.push_back(executed);
-      previous = episode;
-      previous_gait = gait;
-      episode = plan_at(++episode_index);
-      episode_start = t;
-      gait = draw_gait();
-      if (episode.activity == Activity::kStairs) start_stairs(s);
-    }
-    const double e = t - episode_start;
-    const Episode next = plan_at(episode_index + 1);
-    double go = 1.0;  // 0 standing, 1 walking
-    if (episode.activity == Activity::kStationary) {
-      go = 0.0;
-    } else {
-      if (previous.activity == Activity::kStationary) go *= SmoothStep01(e / 1.5);
-      if (episode.activity == Activity::kTransit && next.activity == Activity::kStationary) {
-        go *= SmoothStep01((episode.duration_s - e) / 1.5);
-      }
-    }
-    const double blend = SmoothStep01(e / 2.0);
-    const double nominal = Lerp(previous_gait.speed, gait.speed, blend);
-    const double step_frequency = Lerp(previous_gait.step_frequency, gait.step_frequency, blend);
-    const double h = StairsProximity(route, s);
-    const double end_factor = SmoothStep01((path_length - s) / 4.0);
-    const double speed = go * Lerp(nominal, stairs_speed, h) * end_factor;
-    const double step_length = Lerp(nominal / step_frequency, 0.28, h);
 
-    HeadTrajectory::Sample& out = traj.samples_[k];
-    out.s = s;
-    out.speed = speed;
-    out.heading = route.path.HeadingAt(s);
-    const bool standing = episode.activity == Activity::kStationary;
-    out.activity = static_cast<int>(standing            ? Activity::kStationary
-                                    : route.FlightAt(s) ? Activity::kStairs
-                                                        : Activity::kTransit);
-    step_phase[k] = phase;
-    bob_weight[k] = SmoothStep01(speed / 0.6);
-    stairs_near[k] = h;
-    const double bob = Lerp(previous_gait.bob, gait.bob, blend);
-    const double sway = Lerp(previous_gait.sway, gait.sway, blend);
-    const Eigen::Vector2d xy = route.path.PositionAt(s);
-    const Eigen::Vector2d left(-std::sin(out.heading), std::cos(out.heading));
-    const Eigen::Vector2d lateral = left * (0.5 * sway * std::sin(M_PI * phase) * bob_weight[k]) +
-                                    Eigen::Vector2d(sway_x.Eval(t), sway_y.Eval(t));
-    const double z = route.GroundHeightAt(s) + options.eye_height_m + kNeckToCamInCam.y() -
-                     0.5 * bob * std::cos(2.0 * M_PI * phase) * bob_weight[k];
-    out.neck_in_world = Eigen::Vector3d(xy.x() + lateral.x(), xy.y() + lateral.y(), z);
-    s = std::min(s + speed * dt, path_length);
-    phase += speed / step_length * dt;
+  Gait DrawGait();
+  Episode PlanAt(size_t index) const;
+  void StartStairs(double s);
+  // Ends the current episode when it is over at time t and route position s.
+  void AdvanceEpisode(double t, double s);
+  // 0 standing, 1 walking, ramping at the ends of walks that stop or start.
+  double Go(double e) const;
+  BodyStep BodyAt(size_t k, double t, double s, double phase, const Wander& sway_x,
+                  const Wander& sway_y);
+  void WalkBody();
+
+  void PlaceFixationWindows();
+  bool FreeOfFixations(double a, double b) const;
+  bool TransitBetween(double a, double b) const;
+  Glance DrawGlance(double t);
+  void PlaceGlances();
+
+  void DrawSweep(int activity, double* span, double* frequency);
+  // Sum of the glances' yaw at time t and their largest envelope; skips
+  // past glances with *next_glance.
+  void GlancesAt(double t, size_t* next_glance, double* glance_yaw, double* envelope) const;
+  void TurnHead();
+
+  bool VisibleThroughout(const Eigen::Vector3d& target, double t0, double end_s) const;
+  void PlaceFixationTarget(const FixationWindow& window);
+  void LabelFrames();
+
+  const World& world_;
+  const WalkRoute& route_;
+  const std::vector<Episode>& plan_;
+  const HeadMotionOptions& options_;
+  const double path_length_;
+  const double dt_;
+  const double duration_;  // the frames' span and a margin for the shutter
+  const double video_end_;
+  const size_t n_;
+  HeadTrajectory traj_;
+  Rng root_;
+  Rng body_rng_, sweep_rng_, glance_rng_, fixation_rng_, noise_rng_;
+  // Per sample, from pass A for pass B.
+  std::vector<double> step_phase_, bob_weight_, stairs_near_;
+  std::vector<FixationWindow> windows_;
+
+  // Pass A's episode state.
+  size_t episode_index_ = 0;
+  Episode episode_;
+  Episode previous_{Activity::kTransit, 0.0, 0};
+  double episode_start_ = 0.0;
+  Gait gait_{}, previous_gait_{};
+  int stairs_target_ = -1;  // flight an ongoing stairs episode walks to
+};
+
+HeadMotionBuilder::HeadMotionBuilder(const World& world, const std::vector<Episode>& plan,
+                                     const HeadMotionOptions& options)
+    : world_(world),
+      route_(world.route),
+      plan_(plan),
+      options_(options),
+      path_length_(world.route.path.length()),
+      dt_(1.0 / options.sample_rate_hz),
+      duration_(options.num_frames / options.fps + 1.0),
+      video_end_(options.num_frames / options.fps),
+      n_(static_cast<size_t>(std::ceil(duration_ * options.sample_rate_hz)) + 2),
+      root_(options.seed),
+      body_rng_(root_.Fork()),
+      sweep_rng_(root_.Fork()),
+      glance_rng_(root_.Fork()),
+      fixation_rng_(root_.Fork()),
+      noise_rng_(root_.Fork()),
+      step_phase_(n_),
+      bob_weight_(n_),
+      stairs_near_(n_) {
+  traj_.fps_ = options.fps;
+  traj_.num_frames_ = options.num_frames;
+  traj_.rate_ = options.sample_rate_hz;
+  traj_.seed_ = options.seed;
+  traj_.tremor_rad_ = options.fixation_tremor_deg * kDeg;
+  traj_.samples_.resize(n_);
+}
+
+HeadTrajectory HeadMotionBuilder::Build() {
+  WalkBody();
+  PlaceFixationWindows();
+  PlaceGlances();
+  TurnHead();
+  for (const FixationWindow& w : windows_) PlaceFixationTarget(w);
+  LabelFrames();
+  return std::move(traj_);
+}
+
+// ---- Pass A: the body along the route, episode by episode. ----
+
+HeadMotionBuilder::Gait HeadMotionBuilder::DrawGait() {
+  return Gait{body_rng_.Uniform(options_.walk_speed_min, options_.walk_speed_max),
+              body_rng_.Uniform(options_.step_frequency_min, options_.step_frequency_max),
+              body_rng_.Uniform(options_.bob_min_m, options_.bob_max_m),
+              body_rng_.Uniform(options_.sway_min_m, options_.sway_max_m)};
+}
+
+Episode HeadMotionBuilder::PlanAt(size_t index) const {
+  if (plan_.empty()) return Episode{Activity::kTransit, 1e9, 0};
+  return plan_[index % plan_.size()];
+}
+
+void HeadMotionBuilder::StartStairs(double s) {
+  stairs_target_ = -1;
+  for (size_t f = 0; f < route_.flights.size(); ++f) {
+    if (route_.flights[f].s_end > s + 0.5) {
+      stairs_target_ = static_cast<int>(f);
+      break;
+    }
   }
-  if (s >= path_length - 0.5) {
+  if (stairs_target_ < 0) {
+    EGO_LOG(kWarning) << "synth: no stair flight ahead; the stairs episode walks on";
+  }
+}
+
+void HeadMotionBuilder::AdvanceEpisode(double t, double s) {
+  const double elapsed = t - episode_start_;
+  bool done = false;
+  if (episode_.activity == Activity::kStairs) {
+    done = stairs_target_ >= 0 ? s > route_.flights[static_cast<size_t>(stairs_target_)].s_end + 0.5
+                               : elapsed >= 10.0;
+  } else {
+    done = elapsed >= episode_.duration_s;
+  }
+  if (!done) return;
+  Episode executed = episode_;
+  executed.duration_s = elapsed;
+  traj_.executed_.push_back(executed);
+  previous_ = episode_;
+  previous_gait_ = gait_;
+  episode_ = PlanAt(++episode_index_);
+  episode_start_ = t;
+  gait_ = DrawGait();
+  if (episode_.activity == Activity::kStairs) StartStairs(s);
+}
+
+double HeadMotionBuilder::Go(double e) const {
+  const Episode next = PlanAt(episode_index_ + 1);
+  double go = 1.0;
+  if (episode_.activity == Activity::kStationary) {
+    go = 0.0;
+  } else {
+    if (previous_.activity == Activity::kStationary) go *= SmoothStep01(e / 1.5);
+    if (episode_.activity == Activity::kTransit && next.activity == Activity::kStationary) {
+      go *= SmoothStep01((episode_.duration_s - e) / 1.5);
+    }
+  }
+  return go;
+}
+
+HeadMotionBuilder::BodyStep HeadMotionBuilder::BodyAt(size_t k, double t, double s, double phase,
+                                                      const Wander& sway_x, const Wander& sway_y) {
+  const double stairs_speed = 0.28 * options_.stairs_step_frequency;
+  const double e = t - episode_start_;
+  const double go = Go(e);
+  const double blend = SmoothStep01(e / 2.0);
+  const double nominal = Lerp(previous_gait_.speed, gait_.speed, blend);
+  const double step_frequency = Lerp(previous_gait_.step_frequency, gait_.step_frequency, blend);
+  const double h = StairsProximity(route_, s);
+  const double end_factor = SmoothStep01((path_length_ - s) / 4.0);
+  const double speed = go * Lerp(nominal, stairs_speed, h) * end_factor;
+  const double step_length = Lerp(nominal / step_frequency, 0.28, h);
+
+  HeadTrajectory::Sample& out = traj_.samples_[k];
+  out.s = s;
+  out.speed = speed;
+  out.heading = route_.path.HeadingAt(s);
+  const bool standing = episode_.activity == Activity::kStationary;
+  out.activity = static_cast<int>(standing             ? Activity::kStationary
+                                  : route_.FlightAt(s) ? Activity::kStairs
+                                                       : Activity::kTransit);
+  step_phase_[k] = phase;
+  bob_weight_[k] = SmoothStep01(speed / 0.6);
+  stairs_near_[k] = h;
+  const double bob = Lerp(previous_gait_.bob, gait_.bob, blend);
+  const double sway = Lerp(previous_gait_.sway, gait_.sway, blend);
+  const Eigen::Vector2d xy = route_.path.PositionAt(s);
+  const Eigen::Vector2d left(-std::sin(out.heading), std::cos(out.heading));
+  const Eigen::Vector2d lateral = left * (0.5 * sway * std::sin(M_PI * phase) * bob_weight_[k]) +
+                                  Eigen::Vector2d(sway_x.Eval(t), sway_y.Eval(t));
+  const double z = route_.GroundHeightAt(s) + options_.eye_height_m + kNeckToCamInCam.y() -
+                   0.5 * bob * std::cos(2.0 * M_PI * phase) * bob_weight_[k];
+  out.neck_in_world = Eigen::Vector3d(xy.x() + lateral.x(), xy.y() + lateral.y(), z);
+  return {speed, step_length};
+}
+
+void HeadMotionBuilder::WalkBody() {
+  const Wander sway_x = MakeWander(&body_rng_, 0.008, 0.1, 0.3);
+  const Wander sway_y = MakeWander(&body_rng_, 0.008, 0.1, 0.3);
+  episode_ = PlanAt(0);
+  gait_ = DrawGait();
+  previous_gait_ = gait_;
+  if (episode_.activity == Activity::kStairs) StartStairs(0.0);
+  double s = 0.0, phase = 0.0;
+  for (size_t k = 0; k < n_; ++k) {
+    const double t = k * dt_;
+    AdvanceEpisode(t, s);
+    const BodyStep step = BodyAt(k, t, s, phase, sway_x, sway_y);
+    s = std::min(s + step.speed * dt_, path_length_);
+    phase += step.speed / step.step_length * dt_;
+  }
+  if (s >= path_length_ - 0.5) {
     EGO_LOG(kWarning) << "synth: the walker reached the end of the route";
   }
-  {
-    Episode executed = episode;
-    executed.duration_s = duration - episode_start;
-    traj.executed_.push_back(executed);
-  }
+  Episode executed = episode_;
+  executed.duration_s = duration_ - episode_start_;
+  traj_.executed_.push_back(executed);
+}
 
-  // ---- Fixation times inside their episodes, at least 1.5 s apart. ----
-  std::vector<FixationWindow> windows;
+// ---- Fixation times inside their episodes, at least 1.5 s apart. ----
+
+void HeadMotionBuilder::PlaceFixationWindows() {
   double episode_begin = 0.0;
-  const double video_end = options.num_frames / options.fps;
-  for (const Episode& e : traj.executed_) {
-    const double episode_end = std::min(episode_begin + e.duration_s, video_end);
+  for (const Episode& e : traj_.executed_) {
+    const double episode_end = std::min(episode_begin + e.duration_s, video_end_);
     for (int j = 0; j < e.fixations; ++j) {
       for (int attempt = 0; attempt < 20; ++attempt) {
-        const double length = fixation_rng.Uniform(options.fixation_min_s, options.fixation_max_s);
+        const double length =
+            fixation_rng_.Uniform(options_.fixation_min_s, options_.fixation_max_s);
         const double lo = episode_begin + 0.8, hi = episode_end - length - 0.8;
         if (hi <= lo) break;
-        const double start = fixation_rng.Uniform(lo, hi);
+        const double start = fixation_rng_.Uniform(lo, hi);
         bool clear = true;
-        for (const FixationWindow& w : windows) {
+        for (const FixationWindow& w : windows_) {
           if (start < w.end_s + 1.5 && start + length > w.start_s - 1.5) clear = false;
         }
         if (clear) {
-          windows.push_back({start, start + length});
+          windows_.push_back({start, start + length});
           break;
         }
       }
     }
     episode_begin += e.duration_s;
   }
-  std::sort(windows.begin(), windows.end(),
+  std::sort(windows_.begin(), windows_.end(),
             [](const FixationWindow& a, const FixationWindow& b) { return a.start_s < b.start_s; });
+}
 
-  // ---- Glances during transit, away from fixations, flights and stops. ----
-  auto free_of_fixations = [&](double a, double b) {
-    for (const FixationWindow& w : windows) {
-      if (a < w.end_s + 1.5 && b > w.start_s - 1.5) return false;
-    }
-    return true;
-  };
-  auto transit_between = [&](double a, double b) {
-    for (double t = std::max(a, 0.0); t <= b; t += 0.1) {
-      const size_t k = std::min(static_cast<size_t>(t * options.sample_rate_hz), n - 1);
-      if (traj.samples_[k].activity != static_cast<int>(Activity::kTransit) ||
-          stairs_near[k] > 0.0 || traj.samples_[k].speed < 0.9) {
-        return false;
-      }
-    }
-    return true;
-  };
-  if (options.glance_rate_hz > 0.0) {
-    double t = 1.0 - std::log(1.0 - glance_rng.Uniform()) / options.glance_rate_hz;
-    while (t < video_end - 2.0) {
-      Glance g;
-      g.amplitude_deg = glance_rng.Uniform(options.glance_min_deg, options.glance_max_deg);
-      const double min_rate = (1.0 - kGlanceRamp) * options.glance_max_rise_s;
-      g.amplitude_deg = std::min(g.amplitude_deg, options.glance_peak_max_deg_s * min_rate - 0.5);
-      const double peak_lo =
-          std::max(options.glance_peak_min_deg_s, g.amplitude_deg / min_rate + 0.5);
-      g.peak_speed_deg_s =
-          glance_rng.Uniform(peak_lo, std::max(peak_lo, options.glance_peak_max_deg_s));
-      g.rise_s = g.amplitude_deg / ((1.0 - kGlanceRamp) * g.peak_speed_deg_s);
-      g.hold_s = glance_rng.Uniform(0.15, 0.45);
-      g.return_s = glance_rng.Uniform(0.6, 1.0);
-      g.amplitude_deg *= glance_rng.Sign();
-      g.start_s = t;
-      const double end = t + g.rise_s + g.hold_s + g.return_s;
-      if (free_of_fixations(t, end) && transit_between(t - 0.5, end + 0.5))
-        traj.glances_.push_back(g);
-      t = end + 1.0 - std::log(1.0 - glance_rng.Uniform()) / options.glance_rate_hz;
+// ---- Glances during transit, away from fixations, flights and stops. ----
+
+bool HeadMotionBuilder::FreeOfFixations(double a, double b) const {
+  for (const FixationWindow& w : windows_) {
+    if (a < w.end_s + 1.5 && b > w.start_s - 1.5) return false;
+  }
+  return true;
+}
+
+bool HeadMotionBuilder::TransitBetween(double a, double b) const {
+  for (double t = std::max(a, 0.0); t <= b; t += 0.1) {
+    const size_t k = std::min(static_cast<size_t>(t * options_.sample_rate_hz), n_ - 1);
+    if (traj_.samples_[k].activity != static_cast<int>(Activity::kTransit) ||
+        stairs_near_[k] > 0.0 || traj_.samples_[k].speed < 0.9) {
+      return false;
     }
   }
+  return true;
+}
 
-  // ---- Pass B: head angles. ----
-  const Wander pitch_wander = MakeWander(&noise_rng, options.pitch_noise_deg * kDeg, 0.08, 0.7);
-  const Wander roll_wander = MakeWander(&noise_rng, options.roll_noise_deg * kDeg, 0.08, 0.7);
-  auto draw_sweep = [&](int activity, double* span, double* frequency) {
-    if (activity == static_cast<int>(Activity::kStationary)) {
-      *span =
-          sweep_rng.Uniform(std::max(options.sweep_span_min_deg, 0.6 * options.sweep_span_max_deg),
-                            options.sweep_span_max_deg);
-      *frequency = sweep_rng.Uniform(
-          options.sweep_frequency_min,
-          std::max(options.sweep_frequency_min, 0.5 * options.sweep_frequency_max));
-    } else if (activity == static_cast<int>(Activity::kStairs)) {
-      *span = sweep_rng.Uniform(options.sweep_span_min_deg,
-                                Lerp(options.sweep_span_min_deg, options.sweep_span_max_deg, 0.3));
-      *frequency = sweep_rng.Uniform(options.sweep_frequency_min, options.sweep_frequency_max);
-    } else {
-      *span = sweep_rng.Uniform(options.sweep_span_min_deg, options.sweep_span_max_deg);
-      *frequency = sweep_rng.Uniform(std::min(0.2, options.sweep_frequency_max),
-                                     options.sweep_frequency_max);
-    }
-  };
+Glance HeadMotionBuilder::DrawGlance(double t) {
+  Glance g;
+  g.amplitude_deg = glance_rng_.Uniform(options_.glance_min_deg, options_.glance_max_deg);
+  const double min_rate = (1.0 - kGlanceRamp) * options_.glance_max_rise_s;
+  g.amplitude_deg = std::min(g.amplitude_deg, options_.glance_peak_max_deg_s * min_rate - 0.5);
+  const double peak_lo = std::max(options_.glance_peak_min_deg_s, g.amplitude_deg / min_rate + 0.5);
+  g.peak_speed_deg_s =
+      glance_rng_.Uniform(peak_lo, std::max(peak_lo, options_.glance_peak_max_deg_s));
+  g.rise_s = g.amplitude_deg / ((1.0 - kGlanceRamp) * g.peak_speed_deg_s);
+  g.hold_s = glance_rng_.Uniform(0.15, 0.45);
+  g.return_s = glance_rng_.Uniform(0.6, 1.0);
+  g.amplitude_deg *= glance_rng_.Sign();
+  g.start_s = t;
+  return g;
+}
+
+void HeadMotionBuilder::PlaceGlances() {
+  if (!(options_.glance_rate_hz > 0.0)) return;
+  double t = 1.0 - std::log(1.0 - glance_rng_.Uniform()) / options_.glance_rate_hz;
+  while (t < video_end_ - 2.0) {
+    const Glance g = DrawGlance(t);
+    const double end = t + g.rise_s + g.hold_s + g.return_s;
+    if (FreeOfFixations(t, end) && TransitBetween(t - 0.5, end + 0.5)) traj_.glances_.push_back(g);
+    t = end + 1.0 - std::log(1.0 - glance_rng_.Uniform()) / options_.glance_rate_hz;
+  }
+}
+
+// ---- Pass B: head angles. ----
+
+void HeadMotionBuilder::DrawSweep(int activity, double* span, double* frequency) {
+  if (activity == static_cast<int>(Activity::kStationary)) {
+    *span =
+        sweep_rng_.Uniform(std::max(options_.sweep_span_min_deg, 0.6 * options_.sweep_span_max_deg),
+                           options_.sweep_span_max_deg);
+    *frequency = sweep_rng_.Uniform(
+        options_.sweep_frequency_min,
+        std::max(options_.sweep_frequency_min, 0.5 * options_.sweep_frequency_max));
+  } else if (activity == static_cast<int>(Activity::kStairs)) {
+    *span = sweep_rng_.Uniform(options_.sweep_span_min_deg,
+                               Lerp(options_.sweep_span_min_deg, options_.sweep_span_max_deg, 0.3));
+    *frequency = sweep_rng_.Uniform(options_.sweep_frequency_min, options_.sweep_frequency_max);
+  } else {
+    *span = sweep_rng_.Uniform(options_.sweep_span_min_deg, options_.sweep_span_max_deg);
+    *frequency = sweep_rng_.Uniform(std::min(0.2, options_.sweep_frequency_max),
+                                    options_.sweep_frequency_max);
+  }
+}
+
+void HeadMotionBuilder::GlancesAt(double t, size_t* next_glance, double* glance_yaw,
+                                  double* envelope) const {
+  const std::vector<Glance>& glances = traj_.glances_;
+  while (*next_glance < glances.size() &&
+         glances[*next_glance].start_s + glances[*next_glance].rise_s +
+                 glances[*next_glance].hold_s + glances[*next_glance].return_s + 0.3 <
+             t) {
+    ++*next_glance;
+  }
+  *glance_yaw = 0.0;
+  *envelope = 0.0;
+  for (size_t g = *next_glance; g < glances.size() && glances[g].start_s - 0.3 <= t; ++g) {
+    *glance_yaw += GlanceYaw(glances[g], t);
+    *envelope = std::max(*envelope, GlanceEnvelope(glances[g], t));
+  }
+}
+
+void HeadMotionBuilder::TurnHead() {
+  const Wander pitch_wander = MakeWander(&noise_rng_, options_.pitch_noise_deg * kDeg, 0.08, 0.7);
+  const Wander roll_wander = MakeWander(&noise_rng_, options_.roll_noise_deg * kDeg, 0.08, 0.7);
   double span_a, freq_a, span_b, freq_b;
-  draw_sweep(traj.samples_[0].activity, &span_a, &freq_a);
-  draw_sweep(traj.samples_[0].activity, &span_b, &freq_b);
+  DrawSweep(traj_.samples_[0].activity, &span_a, &freq_a);
+  DrawSweep(traj_.samples_[0].activity, &span_b, &freq_b);
   double cycle = 0.0;
   size_t next_glance = 0;
-  for (size_t k = 0; k < n; ++k) {
-    const double t = k * dt;
-    HeadTrajectory::Sample& out = traj.samples_[k];
+  for (size_t k = 0; k < n_; ++k) {
+    const double t = k * dt_;
+    HeadTrajectory::Sample& out = traj_.samples_[k];
     const double c = SmoothStep01(cycle);
     const double span = Lerp(span_a, span_b, c) * kDeg;
-    double glance_yaw = 0.0, envelope = 0.0;
-    while (next_glance < traj.glances_.size() &&
-           traj.glances_[next_glance].start_s + traj.glances_[next_glance].rise_s +
-                   traj.glances_[next_glance].hold_s + traj.glances_[next_glance].return_s + 0.3 <
-               t) {
-      ++next_glance;
-    }
-    for (size_t g = next_glance; g < traj.glances_.size() && traj.glances_[g].start_s - 0.3 <= t;
-         ++g) {
-      glance_yaw += GlanceYaw(traj.glances_[g], t);
-      envelope = std::max(envelope, GlanceEnvelope(traj.glances_[g], t));
-    }
+    double glance_yaw, envelope;
+    GlancesAt(t, &next_glance, &glance_yaw, &envelope);
     const double sweep = 0.5 * span * std::sin(2.0 * M_PI * cycle) * (1.0 - 0.85 * envelope);
     out.yaw = out.heading + sweep + glance_yaw;
     const double moving = std::clamp(out.speed / 1.0, 0.0, 1.0);
-    out.pitch_down = (3.0 + 5.0 * moving + 14.0 * stairs_near[k]) * kDeg + pitch_wander.Eval(t) +
-                     0.6 * kDeg * std::cos(2.0 * M_PI * step_phase[k]) * bob_weight[k];
-    out.roll = roll_wander.Eval(t) + 0.8 * kDeg * std::sin(M_PI * step_phase[k]) * bob_weight[k];
-    cycle += Lerp(freq_a, freq_b, c) * dt;
+    out.pitch_down = (3.0 + 5.0 * moving + 14.0 * stairs_near_[k]) * kDeg + pitch_wander.Eval(t) +
+                     0.6 * kDeg * std::cos(2.0 * M_PI * step_phase_[k]) * bob_weight_[k];
+    out.roll = roll_wander.Eval(t) + 0.8 * kDeg * std::sin(M_PI * step_phase_[k]) * bob_weight_[k];
+    cycle += Lerp(freq_a, freq_b, c) * dt_;
     if (cycle >= 1.0) {
       cycle -= 1.0;
       span_a = span_b;
       freq_a = freq_b;
-      draw_sweep(out.activity, &span_b, &freq_b);
+      DrawSweep(out.activity, &span_b, &freq_b);
     }
   }
+}
 
-  // ---- Fixation targets: a visible surface point ahead, seen throughout. ----
-  for (const FixationWindow& w : windows) {
-    const double t0 = w.start_s;
-    const HeadTrajectory::Sample at_start = traj.Interpolate(t0);
-    const Eigen::Vector3d eye = traj.FreeHeadPose(at_start).translation();
-    bool placed = false;
-    for (int attempt = 0; attempt < 40 && !placed; ++attempt) {
-      const double yaw = at_start.heading + fixation_rng.Uniform(-40.0, 40.0) * kDeg;
-      const double pitch = fixation_rng.Uniform(3.0, 20.0) * kDeg;
-      const Eigen::Vector3d dir(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch),
-                                -std::sin(pitch));
-      Hit hit;
-      if (!world.scene.Intersect({eye, dir}, 30.0, &hit) || hit.distance < 2.5 ||
-          hit.distance > 15.0) {
-        continue;
-      }
-      const Eigen::Vector3d target = eye + hit.distance * dir;
-      bool visible = true;
-      for (int j = 0; j <= 10 && visible; ++j) {
-        const double t = Lerp(t0 - 0.35, w.end_s, j / 10.0);
-        const HeadTrajectory::Sample sample = traj.Interpolate(t);
-        const Eigen::Vector3d cam = traj.FreeHeadPose(sample).translation();
-        const Eigen::Vector3d to_target = target - cam;
-        const double distance = to_target.norm();
-        const double bearing = std::atan2(to_target.y(), to_target.x()) - sample.heading;
-        const double off_axis = std::abs(std::remainder(bearing, 2.0 * M_PI));
-        Hit blocker;
-        const bool blocked =
-            world.scene.Intersect({cam, to_target / distance}, distance - 0.05, &blocker);
-        visible = distance > 1.2 && off_axis < 75.0 * kDeg && !blocked;
-      }
-      if (!visible) continue;
-      Fixation f;
-      f.id = static_cast<int>(traj.fixations_.size());
-      f.start_s = w.start_s;
-      f.end_s = w.end_s;
-      f.start_frame = static_cast<int>(std::ceil(w.start_s * options.fps - 1e-9));
-      f.end_frame = std::min(options.num_frames - 1,
-                             static_cast<int>(std::floor(w.end_s * options.fps + 1e-9)));
-      f.target_in_world = target;
-      traj.fixations_.push_back(f);
-      placed = true;
-    }
-    if (!placed) {
-      EGO_LOG(kDebug) << "synth: no visible fixation target at t=" << t0 << " s; skipped";
-    }
+// ---- Fixation targets: a visible surface point ahead, seen throughout. ----
+
+bool HeadMotionBuilder::VisibleThroughout(const Eigen::Vector3d& target, double t0,
+                                          double end_s) const {
+  for (int j = 0; j <= 10; ++j) {
+    const double t = Lerp(t0 - 0.35, end_s, j / 10.0);
+    const HeadTrajectory::Sample sample = traj_.Interpolate(t);
+    const Eigen::Vector3d cam = traj_.FreeHeadPose(sample).translation();
+    const Eigen::Vector3d to_target = target - cam;
+    const double distance = to_target.norm();
+    const double bearing = std::atan2(to_target.y(), to_target.x()) - sample.heading;
+    const double off_axis = std::abs(std::remainder(bearing, 2.0 * M_PI));
+    Hit blocker;
+    const bool blocked =
+        world_.scene.Intersect({cam, to_target / distance}, distance - 0.05, &blocker);
+    if (!(distance > 1.2 && off_axis < 75.0 * kDeg && !blocked)) return false;
   }
+  return true;
+}
 
-  traj.labels_.resize(static_cast<size_t>(options.num_frames));
-  for (int i = 0; i < options.num_frames; ++i) {
-    FrameLabel& label = traj.labels_[static_cast<size_t>(i)];
-    const HeadTrajectory::Sample body = traj.Interpolate(traj.FrameTime(i));
-    label.activity = body.speed < options.standing_speed_m_s ? Activity::kStationary
-                                                             : static_cast<Activity>(body.activity);
-    for (const Fixation& f : traj.fixations_) {
+void HeadMotionBuilder::PlaceFixationTarget(const FixationWindow& w) {
+  const double t0 = w.start_s;
+  const HeadTrajectory::Sample at_start = traj_.Interpolate(t0);
+  const Eigen::Vector3d eye = traj_.FreeHeadPose(at_start).translation();
+  for (int attempt = 0; attempt < 40; ++attempt) {
+    const double yaw = at_start.heading + fixation_rng_.Uniform(-40.0, 40.0) * kDeg;
+    const double pitch = fixation_rng_.Uniform(3.0, 20.0) * kDeg;
+    const Eigen::Vector3d dir(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch),
+                              -std::sin(pitch));
+    Hit hit;
+    if (!world_.scene.Intersect({eye, dir}, 30.0, &hit) || hit.distance < 2.5 ||
+        hit.distance > 15.0) {
+      continue;
+    }
+    const Eigen::Vector3d target = eye + hit.distance * dir;
+    if (!VisibleThroughout(target, t0, w.end_s)) continue;
+    Fixation f;
+    f.id = static_cast<int>(traj_.fixations_.size());
+    f.start_s = w.start_s;
+    f.end_s = w.end_s;
+    f.start_frame = static_cast<int>(std::ceil(w.start_s * options_.fps - 1e-9));
+    f.end_frame = std::min(options_.num_frames - 1,
+                           static_cast<int>(std::floor(w.end_s * options_.fps + 1e-9)));
+    f.target_in_world = target;
+    traj_.fixations_.push_back(f);
+    return;
+  }
+  EGO_LOG(kDebug) << "synth: no visible fixation target at t=" << t0 << " s; skipped";
+}
+
+void HeadMotionBuilder::LabelFrames() {
+  traj_.labels_.resize(static_cast<size_t>(options_.num_frames));
+  for (int i = 0; i < options_.num_frames; ++i) {
+    FrameLabel& label = traj_.labels_[static_cast<size_t>(i)];
+    const HeadTrajectory::Sample body = traj_.Interpolate(traj_.FrameTime(i));
+    label.activity = body.speed < options_.standing_speed_m_s
+                         ? Activity::kStationary
+                         : static_cast<Activity>(body.activity);
+    for (const Fixation& f : traj_.fixations_) {
       if (i >= f.start_frame && i <= f.end_frame) label.fixation_id = f.id;
     }
   }
-  return traj;
+}
+
+StatusOr<HeadTrajectory> GenerateHeadMotion(const World& world, const std::vector<Episode>& plan,
+                                            const HeadMotionOptions& options) {
+  std::string why;
+  if (!options.Check(&why)) return InvalidArgumentError("head motion: " + why);
+  EGO_RETURN_IF_ERROR(ValidatePlan(plan));
+  if (!(world.route.path.length() > 1.0)) {
+    return InvalidArgumentError("head motion: the world has no route");
+  }
+  return HeadMotionBuilder(world, plan, options).Build();
 }
 
 }  // namespace ego::synth

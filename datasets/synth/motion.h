@@ -121,9 +121,7 @@ class HeadTrajectory {
   double BodySpeedAt(double time_s) const;
 
  private:
-  friend StatusOr<HeadTrajectory> GenerateHeadMotion(const World& world,
-                                                     const std::vector<Episode>& plan,
-                                                     const HeadMotionOptions& options);
+  friend class HeadMotionBuilder;  // GenerateHeadMotion's steps (motion.cc)
   struct Sample {
     double s = 0.0, speed = 0.0, heading = 0.0;
     Eigen::Vector3d neck_in_world = Eigen::Vector3d::Zero();

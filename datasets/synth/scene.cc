@@ -285,141 +285,158 @@ Scene::RayData Scene::MakeRayData(const Ray& ray) {
   return data;
 }
 
-bool Scene::IntersectPrimitive(const Primitive& p, const RayData& ray, double max_distance,
-                               Hit* hit) const {
+namespace {
+
+// The texture coordinates on the face of a box across `axis`, from the hit
+// point in box coordinates measured from the min corner.
+Eigen::Vector2d BoxFaceUv(const Eigen::Vector3d& local, int axis) {
+  if (axis == 0) return Eigen::Vector2d(local.y(), local.z());
+  if (axis == 1) return Eigen::Vector2d(local.x(), local.z());
+  return Eigen::Vector2d(local.x(), local.y());
+}
+
+}  // namespace
+
+bool Scene::IntersectPlane(const Primitive& p, const RayData& ray, double max_distance, Hit* hit) {
   const Eigen::Vector3d& o = ray.origin;
   const Eigen::Vector3d& d = ray.direction;
+  const Eigen::Vector3d normal = p.local_from_world.row(2).transpose();
+  const double denom = normal.dot(d);
+  if (std::abs(denom) < 1e-12) return false;
+  const double t = normal.dot(p.origin_in_world - o) / denom;
+  if (t <= kEpsilon || t >= max_distance) return false;
+  const Eigen::Vector3d local = p.local_from_world * (o + t * d - p.origin_in_world);
+  if (p.kind == Primitive::Kind::kQuad && (local.x() < 0.0 || local.x() > p.extent.x() ||
+                                           local.y() < 0.0 || local.y() > p.extent.y())) {
+    return false;
+  }
+  hit->distance = t;
+  hit->normal_in_world = denom < 0.0 ? normal : Eigen::Vector3d(-normal);
+  hit->uv_m = local.head<2>();
+  hit->material = p.material;
+  return true;
+}
+
+bool Scene::IntersectAxisAlignedBox(const Primitive& p, const RayData& ray, double max_distance,
+                                    Hit* hit) {
+  // The slab test of all three axes at once, without branches; the same
+  // result as IntersectBox (the first axis of the largest entry parameter is
+  // the face hit).
+  const Eigen::Vector3d& d = ray.direction;
+  const Eigen::Array3d o_local = (ray.origin - p.origin_in_world).array();
+  const Eigen::Array3d inv = ray.inv_direction.array();
+  const Eigen::Array3d t0 = (-p.extent.array() - o_local) * inv;
+  const Eigen::Array3d t1 = (p.extent.array() - o_local) * inv;
+  const Eigen::Array3d t_min = t0.min(t1);
+  const double t_far = t0.max(t1).minCoeff();
+  int axis = 0;
+  double t_near = t_min[0];
+  if (t_min[1] > t_near) {
+    t_near = t_min[1];
+    axis = 1;
+  }
+  if (t_min[2] > t_near) {
+    t_near = t_min[2];
+    axis = 2;
+  }
+  if (t_near > t_far || t_near <= kEpsilon || t_near >= max_distance) return false;
+  // From the min corner.
+  const Eigen::Vector3d local = o_local.matrix() + t_near * d + p.extent;
+  hit->distance = t_near;
+  hit->normal_in_world = Eigen::Vector3d::Zero();
+  hit->normal_in_world[axis] = d[axis] > 0.0 ? -1.0 : 1.0;
+  hit->uv_m = BoxFaceUv(local, axis);
+  hit->material = axis == 2 ? p.cap_material : p.material;
+  return true;
+}
+
+bool Scene::IntersectBox(const Primitive& p, const RayData& ray, double max_distance, Hit* hit) {
+  const Eigen::Vector3d& o = ray.origin;
+  const Eigen::Vector3d& d = ray.direction;
+  const Eigen::Vector3d o_local =
+      p.axis_aligned ? Eigen::Vector3d(o - p.origin_in_world)
+                     : Eigen::Vector3d(p.local_from_world * (o - p.origin_in_world));
+  const Eigen::Vector3d d_local = p.axis_aligned ? d : Eigen::Vector3d(p.local_from_world * d);
+  double t_near = -kInf, t_far = kInf;
+  int axis = -1;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d_local[k]) < 1e-15) {
+      if (std::abs(o_local[k]) > p.extent[k]) return false;
+      continue;
+    }
+    // Axis-aligned boxes (most of them) multiply by the ray's inverse
+    // direction instead of dividing: six divisions were a third of a test.
+    const double inv = p.axis_aligned ? ray.inv_direction[k] : 1.0 / d_local[k];
+    double t0 = (-p.extent[k] - o_local[k]) * inv;
+    double t1 = (p.extent[k] - o_local[k]) * inv;
+    if (t0 > t1) std::swap(t0, t1);
+    if (t0 > t_near) {
+      t_near = t0;
+      axis = k;
+    }
+    t_far = std::min(t_far, t1);
+  }
+  // Rays starting inside a box (never the camera) see nothing of it.
+  if (axis < 0 || t_near > t_far || t_near <= kEpsilon || t_near >= max_distance) return false;
+  const Eigen::Vector3d local = o_local + t_near * d_local + p.extent;  // from the min corner
+  const double sign = d_local[axis] > 0.0 ? -1.0 : 1.0;
+  hit->distance = t_near;
+  hit->normal_in_world = sign * p.local_from_world.row(axis).transpose();
+  hit->uv_m = BoxFaceUv(local, axis);
+  hit->material = axis == 2 ? p.cap_material : p.material;
+  return true;
+}
+
+bool Scene::IntersectCylinder(const Primitive& p, const RayData& ray, double max_distance,
+                              Hit* hit) {
+  const Eigen::Vector3d& d = ray.direction;
+  const double r = p.extent.x(), h = p.extent.y();
+  const Eigen::Vector3d rel = ray.origin - p.origin_in_world;
+  bool found = false;
+  const double a = d.x() * d.x() + d.y() * d.y();
+  if (a > 1e-15) {
+    const double b = 2.0 * (rel.x() * d.x() + rel.y() * d.y());
+    const double c = rel.x() * rel.x() + rel.y() * rel.y() - r * r;
+    const double disc = b * b - 4.0 * a * c;
+    if (disc >= 0.0 && c > 0.0) {
+      const double t = (-b - std::sqrt(disc)) / (2.0 * a);
+      const double z = rel.z() + t * d.z();
+      if (t > kEpsilon && t < max_distance && z >= 0.0 && z <= h) {
+        const double x = rel.x() + t * d.x(), y = rel.y() + t * d.y();
+        hit->distance = t;
+        hit->normal_in_world = Eigen::Vector3d(x / r, y / r, 0.0);
+        hit->uv_m = Eigen::Vector2d((std::atan2(y, x) + M_PI) * r, z);
+        hit->material = p.material;
+        max_distance = t;
+        found = true;
+      }
+    }
+  }
+  if (d.z() < 0.0 && rel.z() > h) {
+    const double t = (h - rel.z()) / d.z();
+    const double x = rel.x() + t * d.x(), y = rel.y() + t * d.y();
+    if (t > kEpsilon && t < max_distance && x * x + y * y <= r * r) {
+      hit->distance = t;
+      hit->normal_in_world = Eigen::Vector3d::UnitZ();
+      hit->uv_m = Eigen::Vector2d(x, y);
+      hit->material = p.cap_material;
+      found = true;
+    }
+  }
+  return found;
+}
+
+bool Scene::IntersectPrimitive(const Primitive& p, const RayData& ray, double max_distance,
+                               Hit* hit) const {
   switch (p.kind) {
     case Primitive::Kind::kPlane:
-    case Primitive::Kind::kQuad: {
-      const Eigen::Vector3d normal = p.local_from_world.row(2).transpose();
-      const double denom = normal.dot(d);
-      if (std::abs(denom) < 1e-12) return false;
-      const double t = normal.dot(p.origin_in_world - o) / denom;
-      if (t <= kEpsilon || t >= max_distance) return false;
-      const Eigen::Vector3d local = p.local_from_world * (o + t * d - p.origin_in_world);
-      if (p.kind == Primitive::Kind::kQuad && (local.x() < 0.0 || local.x() > p.extent.x() ||
-                                               local.y() < 0.0 || local.y() > p.extent.y())) {
-        return false;
-      }
-      hit->distance = t;
-      hit->normal_in_world = denom < 0.0 ? normal : Eigen::Vector3d(-normal);
-      hit->uv_m = local.head<2>();
-      hit->material = p.material;
-      return true;
-    }
-    case Primitive::Kind::kBox: {
-      if (p.axis_aligned && ray.regular) {
-        // The slab test of all three axes at once, without branches; the
-        // same result as the general loop below (the first axis of the
-        // largest entry parameter is the face hit).
-        const Eigen::Array3d o_local = (o - p.origin_in_world).array();
-        const Eigen::Array3d inv = ray.inv_direction.array();
-        const Eigen::Array3d t0 = (-p.extent.array() - o_local) * inv;
-        const Eigen::Array3d t1 = (p.extent.array() - o_local) * inv;
-        const Eigen::Array3d t_min = t0.min(t1);
-        const double t_far = t0.max(t1).minCoeff();
-        int axis = 0;
-        double t_near = t_min[0];
-        if (t_min[1] > t_near) {
-          t_near = t_min[1];
-          axis = 1;
-        }
-        if (t_min[2] > t_near) {
-          t_near = t_min[2];
-          axis = 2;
-        }
-        if (t_near > t_far || t_near <= kEpsilon || t_near >= max_distance) return false;
-        // From the min corner.
-        const Eigen::Vector3d local = o_local.matrix() + t_near * d + p.extent;
-        hit->distance = t_near;
-        hit->normal_in_world = Eigen::Vector3d::Zero();
-        hit->normal_in_world[axis] = d[axis] > 0.0 ? -1.0 : 1.0;
-        if (axis == 0) {
-          hit->uv_m = Eigen::Vector2d(local.y(), local.z());
-        } else if (axis == 1) {
-          hit->uv_m = Eigen::Vector2d(local.x(), local.z());
-        } else {
-          hit->uv_m = Eigen::Vector2d(local.x(), local.y());
-        }
-        hit->material = axis == 2 ? p.cap_material : p.material;
-        return true;
-      }
-      const Eigen::Vector3d o_local =
-          p.axis_aligned ? Eigen::Vector3d(o - p.origin_in_world)
-                         : Eigen::Vector3d(p.local_from_world * (o - p.origin_in_world));
-      const Eigen::Vector3d d_local = p.axis_aligned ? d : Eigen::Vector3d(p.local_from_world * d);
-      double t_near = -kInf, t_far = kInf;
-      int axis = -1;
-      for (int k = 0; k < 3; ++k) {
-        if (std::abs(d_local[k]) < 1e-15) {
-          if (std::abs(o_local[k]) > p.extent[k]) return false;
-          continue;
-        }
-        // Axis-aligned boxes (most of them) multiply by the ray's inverse
-        // direction instead of dividing: six divisions were a third of a test.
-        const double inv = p.axis_aligned ? ray.inv_direction[k] : 1.0 / d_local[k];
-        double t0 = (-p.extent[k] - o_local[k]) * inv;
-        double t1 = (p.extent[k] - o_local[k]) * inv;
-        if (t0 > t1) std::swap(t0, t1);
-        if (t0 > t_near) {
-          t_near = t0;
-          axis = k;
-        }
-        t_far = std::min(t_far, t1);
-      }
-      // Rays starting inside a box (never the camera) see nothing of it.
-      if (axis < 0 || t_near > t_far || t_near <= kEpsilon || t_near >= max_distance) return false;
-      const Eigen::Vector3d local = o_local + t_near * d_local + p.extent;  // from the min corner
-      const double sign = d_local[axis] > 0.0 ? -1.0 : 1.0;
-      hit->distance = t_near;
-      hit->normal_in_world = sign * p.local_from_world.row(axis).transpose();
-      if (axis == 0) {
-        hit->uv_m = Eigen::Vector2d(local.y(), local.z());
-      } else if (axis == 1) {
-        hit->uv_m = Eigen::Vector2d(local.x(), local.z());
-      } else {
-        hit->uv_m = Eigen::Vector2d(local.x(), local.y());
-      }
-      hit->material = axis == 2 ? p.cap_material : p.material;
-      return true;
-    }
-    case Primitive::Kind::kCylinder: {
-      const double r = p.extent.x(), h = p.extent.y();
-      const Eigen::Vector3d rel = o - p.origin_in_world;
-      bool found = false;
-      const double a = d.x() * d.x() + d.y() * d.y();
-      if (a > 1e-15) {
-        const double b = 2.0 * (rel.x() * d.x() + rel.y() * d.y());
-        const double c = rel.x() * rel.x() + rel.y() * rel.y() - r * r;
-        const double disc = b * b - 4.0 * a * c;
-        if (disc >= 0.0 && c > 0.0) {
-          const double t = (-b - std::sqrt(disc)) / (2.0 * a);
-          const double z = rel.z() + t * d.z();
-          if (t > kEpsilon && t < max_distance && z >= 0.0 && z <= h) {
-            const double x = rel.x() + t * d.x(), y = rel.y() + t * d.y();
-            hit->distance = t;
-            hit->normal_in_world = Eigen::Vector3d(x / r, y / r, 0.0);
-            hit->uv_m = Eigen::Vector2d((std::atan2(y, x) + M_PI) * r, z);
-            hit->material = p.material;
-            max_distance = t;
-            found = true;
-          }
-        }
-      }
-      if (d.z() < 0.0 && rel.z() > h) {
-        const double t = (h - rel.z()) / d.z();
-        const double x = rel.x() + t * d.x(), y = rel.y() + t * d.y();
-        if (t > kEpsilon && t < max_distance && x * x + y * y <= r * r) {
-          hit->distance = t;
-          hit->normal_in_world = Eigen::Vector3d::UnitZ();
-          hit->uv_m = Eigen::Vector2d(x, y);
-          hit->material = p.cap_material;
-          found = true;
-        }
-      }
-      return found;
-    }
+    case Primitive::Kind::kQuad:
+      return IntersectPlane(p, ray, max_distance, hit);
+    case Primitive::Kind::kBox:
+      if (p.axis_aligned && ray.regular) return IntersectAxisAlignedBox(p, ray, max_distance, hit);
+      return IntersectBox(p, ray, max_distance, hit);
+    case Primitive::Kind::kCylinder:
+      return IntersectCylinder(p, ray, max_distance, hit);
   }
   return false;
 }

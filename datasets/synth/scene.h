@@ -146,6 +146,17 @@ class Scene {
   static RayData MakeRayData(const Ray& ray);
   bool IntersectPrimitive(const internal::Primitive& primitive, const RayData& ray,
                           double max_distance, Hit* hit) const;
+  // IntersectPrimitive by kind. A quad is a plane bounded to its extent;
+  // axis-aligned boxes hit by a ray with no zero direction component take
+  // the branch-free slab test.
+  static bool IntersectPlane(const internal::Primitive& p, const RayData& ray, double max_distance,
+                             Hit* hit);
+  static bool IntersectAxisAlignedBox(const internal::Primitive& p, const RayData& ray,
+                                      double max_distance, Hit* hit);
+  static bool IntersectBox(const internal::Primitive& p, const RayData& ray, double max_distance,
+                           Hit* hit);
+  static bool IntersectCylinder(const internal::Primitive& p, const RayData& ray,
+                                double max_distance, Hit* hit);
   // One cell of the ground grid: the primitives whose (x, y) bounds overlap
   // it, and the highest top among them, so a ray passing above skips them.
   struct GridCell {

@@ -139,6 +139,193 @@ void SortFlights(WalkRoute* route) {
 constexpr double kRise = 0.17;
 constexpr double kRun = 0.28;
 
+// Street cross-section (lateral b, metres from the road's axis).
+constexpr double kRoadHalf = 3.5;
+constexpr double kBuildingLine = 7.0;
+constexpr double kWalkerB = 5.0;
+constexpr double kDepth = 8.0;
+
+// An interval [a0, a1] along a leg; empty by default.
+struct Span {
+  double a0 = -1e9, a1 = -1e9;
+  bool Contains(double a) const { return a > a0 && a < a1; }
+};
+
+// The parts of a street along one leg, in the order BuildStreetWorld adds
+// them; every part draws from the one world generator, in that order.
+class StreetBuilder {
+ public:
+  StreetBuilder(World* world, Rng* rng, MaterialKit* kit)
+      : asphalt(kit->Get(TextureKind::kAsphalt)),
+        slabs(kit->Get(TextureKind::kConcreteSlabs)),
+        concrete(kit->Get(TextureKind::kConcrete, 0, 0.9)),
+        metal(kit->Get(TextureKind::kMetal, 0, 0.8)),
+        wood(kit->Get(TextureKind::kWood)),
+        brick(kit->Get(TextureKind::kBrickWall)),
+        world_(*world),
+        scene_(world->scene),
+        rng_(*rng),
+        kit_(*kit) {}
+
+  // The street's materials, created in this order.
+  const int asphalt, slabs, concrete, metal, wood, brick;
+
+  // A terrace of stairs up, a platform and stairs down on the walker's side
+  // of leg `li`; returns the stretch of the leg furniture keeps clear of.
+  Span AddTerrace(const Leg& leg, size_t li);
+  // Sidewalk and curb between the corners.
+  void AddSidewalk(const Leg& leg, int side);
+  // Buildings along the side, closing the outer corners, with posters and
+  // arcades on the walker's side.
+  void AddBuildings(const Leg& leg, int side, const Span& terrace);
+  // Street lamps, crates, benches and bollards between the corners.
+  void AddFurniture(const Leg& leg, int side, const Span& terrace);
+  // Parked cars in the lane by this curb.
+  void AddParkedCars(const Leg& leg, int side);
+
+ private:
+  void AddPostersAndArcade(const Leg& leg, double a, double width, double line,
+                           const Span& terrace);
+  void AddFurniturePiece(const Leg& leg, int side, double fa);
+  // The corner-free stretch of a side where furniture stands.
+  static std::pair<double, double> FurnitureRange(const Leg& leg) {
+    return {leg.turn_in != 0 ? kBuildingLine + 3.0 : 3.0,
+            leg.turn_out != 0 ? leg.length - kBuildingLine - 3.0 : leg.length - 3.0};
+  }
+
+  World& world_;
+  Scene& scene_;
+  Rng& rng_;
+  MaterialKit& kit_;
+};
+
+Span StreetBuilder::AddTerrace(const Leg& leg, size_t li) {
+  // The first terrace comes early so that short videos include stairs.
+  Span terrace;
+  terrace.a0 = li == 0 ? rng_.Uniform(18.0, 26.0) : rng_.Uniform(14.0, leg.length - 30.0);
+  const int steps = 10;
+  const double platform = 6.0;
+  const double top = steps * kRise;
+  const double a_up = terrace.a0, a_platform = a_up + steps * kRun;
+  const double a_down = a_platform + platform;
+  terrace.a1 = a_down + (steps - 1) * kRun;
+  for (int k = 0; k < steps; ++k) {
+    const double a = a_up + k * kRun, z = (k + 1) * kRise;
+    leg.AddBox(&scene_, a, a + kRun, 3.65, 6.35, 0.0, z, concrete, concrete);
+    leg.AddBox(&scene_, a, a + kRun, 3.5, 3.65, 0.0, z + 0.9, brick, concrete);
+    leg.AddBox(&scene_, a, a + kRun, 6.35, 6.5, 0.0, z + 0.9, brick, concrete);
+  }
+  leg.AddBox(&scene_, a_platform, a_down, 3.65, 6.35, 0.0, top, brick, slabs);
+  leg.AddBox(&scene_, a_platform, a_down, 3.5, 3.65, 0.0, top + 0.9, brick, concrete);
+  leg.AddBox(&scene_, a_platform, a_down, 6.35, 6.5, 0.0, top + 0.9, brick, concrete);
+  for (int k = 0; k + 1 < steps; ++k) {
+    const double a = a_down + k * kRun, z = (steps - 1 - k) * kRise;
+    leg.AddBox(&scene_, a, a + kRun, 3.65, 6.35, 0.0, z, concrete, concrete);
+    leg.AddBox(&scene_, a, a + kRun, 3.5, 3.65, 0.0, z + 0.9, brick, concrete);
+    leg.AddBox(&scene_, a, a + kRun, 6.35, 6.5, 0.0, z + 0.9, brick, concrete);
+  }
+  AddFlight(&world_.route, leg.At(a_up, kWalkerB), steps, kRise, kRun);
+  AddFlight(&world_.route, leg.At(a_down, kWalkerB), steps, -kRise, kRun);
+  terrace.a0 -= 3.0;
+  terrace.a1 += 3.0;
+  return terrace;
+}
+
+void StreetBuilder::AddSidewalk(const Leg& leg, int side) {
+  const auto [sw0, sw1] = leg.SideRange(side, kBuildingLine, 0.0, 10.0);
+  const double curb0 = leg.turn_in != 0 ? kBuildingLine : -10.0;
+  const double curb1 = leg.turn_out != 0 ? leg.length - kBuildingLine : leg.length + 10.0;
+  scene_.AddQuad(leg.At3(sw0, side * kRoadHalf, 0.01), leg.Dir3() * (sw1 - sw0),
+                 leg.Left3() * side * (kBuildingLine + 1.5 - kRoadHalf), slabs);
+  leg.AddBox(&scene_, curb0, curb1, side * (kRoadHalf - 0.15), side * kRoadHalf, 0.0, 0.12,
+             concrete, concrete);
+}
+
+void StreetBuilder::AddBuildings(const Leg& leg, int side, const Span& terrace) {
+  const TextureKind facade_kinds[] = {TextureKind::kFacadeBrick, TextureKind::kFacadePlaster,
+                                      TextureKind::kFacadePanels};
+  const auto [b_begin, b_end] = leg.SideRange(side, kBuildingLine, kDepth, 15.0);
+  double a = b_begin;
+  while (a < b_end - 0.5) {
+    double width = std::min(rng_.Uniform(8.0, 20.0), b_end - a);
+    if (b_end - a - width < 4.0) width = b_end - a;
+    const bool at_corner = a < 10.0 || a + width > leg.length - 10.0;
+    const double setback = at_corner ? 0.0 : 0.4 * rng_.UniformInt(0, 3);
+    const double height = rng_.Uniform(7.0, 20.0);
+    const TextureKind kind = facade_kinds[rng_.UniformInt(0, 2)];
+    const int facade = kit_.Get(kind, rng_.UniformInt(0, 1), rng_.Uniform(0.85, 1.1));
+    const double line = kBuildingLine + setback;
+    leg.AddBox(&scene_, a, a + width, side * line, side * (line + kDepth), 0.0, height, facade,
+               concrete);
+    if (side == 1 && !at_corner) AddPostersAndArcade(leg, a, width, line, terrace);
+    a += width;
+    if (rng_.Bernoulli(0.15) && a < b_end - 10.0 && a > 10.0) a += rng_.Uniform(1.5, 3.0);  // alley
+  }
+}
+
+void StreetBuilder::AddPostersAndArcade(const Leg& leg, double a, double width, double line,
+                                        const Span& terrace) {
+  // Posters and signs at eye level on the walker's side.
+  for (double pa = a + rng_.Uniform(0.5, 3.0); pa < a + width - 1.5; pa += rng_.Uniform(3.0, 7.0)) {
+    if (terrace.Contains(pa)) continue;
+    const int poster = kit_.Get(TextureKind::kPoster, rng_.UniformInt(0, 5), 1.0, false);
+    leg.AddWallQuad(&scene_, pa, 1.024, line - 0.02, rng_.Uniform(0.6, 1.4), 1.024, poster);
+  }
+  // An arcade of pillars in front of some buildings.
+  if (rng_.Bernoulli(0.3) && width > 8.0) {
+    for (double pa = a + 1.5; pa < a + width - 1.0; pa += 4.0) {
+      if (terrace.Contains(pa)) continue;
+      const Eigen::Vector2d c = leg.At(pa, line - 0.35);
+      scene_.AddCylinder(Eigen::Vector3d(c.x(), c.y(), 0.0), 0.22, 4.0, concrete, concrete);
+    }
+  }
+}
+
+void StreetBuilder::AddFurniture(const Leg& leg, int side, const Span& terrace) {
+  const auto [f0, f1] = FurnitureRange(leg);
+  for (double fa = f0 + rng_.Uniform(0.0, 6.0); fa < f1; fa += rng_.Uniform(15.0, 25.0)) {
+    if (side == 1 && terrace.Contains(fa)) continue;
+    const Eigen::Vector2d c = leg.At(fa, side * (kRoadHalf + 0.3));
+    scene_.AddCylinder(Eigen::Vector3d(c.x(), c.y(), 0.0), 0.07, 4.5, metal, metal);
+    leg.AddBox(&scene_, fa - 0.3, fa + 0.3, side * (kRoadHalf + 0.2), side * (kRoadHalf + 0.6), 4.4,
+               4.6, metal, metal);
+  }
+  for (double fa = f0 + rng_.Uniform(2.0, 8.0); fa < f1 - 1.0; fa += rng_.Uniform(5.0, 14.0)) {
+    if (side == 1 && terrace.Contains(fa)) continue;
+    AddFurniturePiece(leg, side, fa);
+  }
+}
+
+void StreetBuilder::AddFurniturePiece(const Leg& leg, int side, double fa) {
+  const double pick = rng_.Uniform();
+  if (pick < 0.45) {
+    // Crates and bins by the building line.
+    const double half = rng_.Uniform(0.25, 0.4), height = rng_.Uniform(0.5, 1.2);
+    const double yaw = rng_.Uniform(-0.5, 0.5);
+    const Eigen::Vector2d c = leg.At(fa, side * (kBuildingLine - 0.6));
+    scene_.AddBox(Eigen::Vector3d(c.x(), c.y(), 0.5 * height),
+                  Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                  Eigen::Vector3d(half, half, 0.5 * height), rng_.Bernoulli(0.5) ? wood : metal,
+                  wood);
+  } else if (pick < 0.7) {
+    // A bench by the curb.
+    leg.AddBox(&scene_, fa, fa + 1.6, side * (kRoadHalf + 0.25), side * (kRoadHalf + 0.7), 0.0,
+               0.45, wood, wood);
+  } else {
+    const Eigen::Vector2d c = leg.At(fa, side * (kRoadHalf + 0.3));
+    scene_.AddCylinder(Eigen::Vector3d(c.x(), c.y(), 0.0), 0.1, 0.9, metal, metal);
+  }
+}
+
+void StreetBuilder::AddParkedCars(const Leg& leg, int side) {
+  const auto [f0, f1] = FurnitureRange(leg);
+  for (double fa = f0 + rng_.Uniform(0.0, 10.0); fa < f1 - 4.5; fa += rng_.Uniform(6.0, 25.0)) {
+    const int car = kit_.Get(TextureKind::kCar, rng_.UniformInt(0, 2), 1.0, false);
+    leg.AddBox(&scene_, fa, fa + 4.0, side * (kRoadHalf - 2.1), side * (kRoadHalf - 0.3), 0.0, 1.45,
+               car, metal);
+  }
+}
+
 }  // namespace
 
 bool WorldOptions::Check(std::string* why) const {
@@ -166,22 +353,9 @@ World BuildStreetWorld(const WorldOptions& options) {
   scene.lighting.ambient = 0.5;
   scene.lighting.diffuse = 0.5;
 
-  const int asphalt = kit.Get(TextureKind::kAsphalt);
-  const int slabs = kit.Get(TextureKind::kConcreteSlabs);
-  const int concrete = kit.Get(TextureKind::kConcrete, 0, 0.9);
-  const int metal = kit.Get(TextureKind::kMetal, 0, 0.8);
-  const int wood = kit.Get(TextureKind::kWood);
-  const int brick = kit.Get(TextureKind::kBrickWall);
-  const TextureKind facade_kinds[] = {TextureKind::kFacadeBrick, TextureKind::kFacadePlaster,
-                                      TextureKind::kFacadePanels};
+  StreetBuilder street(&world, &rng, &kit);
   scene.AddPlane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                 asphalt);
-
-  // Street cross-section (lateral b, metres from the road's axis).
-  constexpr double kRoadHalf = 3.5;
-  constexpr double kBuildingLine = 7.0;
-  constexpr double kWalkerB = 5.0;
-  constexpr double kDepth = 8.0;
+                 street.asphalt);
 
   std::vector<double> lengths;
   double total = 0.0;
@@ -195,121 +369,13 @@ World BuildStreetWorld(const WorldOptions& options) {
   for (size_t li = 0; li < legs.size(); ++li) {
     const Leg& leg = legs[li];
     // Terrace first: furniture keeps clear of it.
-    double terrace_a0 = -1e9, terrace_a1 = -1e9;
-    if (options.terraces && li % 2 == 0 && leg.length > 50.0) {
-      // The first terrace comes early so that short videos include stairs.
-      terrace_a0 = li == 0 ? rng.Uniform(18.0, 26.0) : rng.Uniform(14.0, leg.length - 30.0);
-      const int steps = 10;
-      const double platform = 6.0;
-      const double top = steps * kRise;
-      const double a_up = terrace_a0, a_platform = a_up + steps * kRun;
-      const double a_down = a_platform + platform;
-      terrace_a1 = a_down + (steps - 1) * kRun;
-      for (int k = 0; k < steps; ++k) {
-        const double a = a_up + k * kRun, z = (k + 1) * kRise;
-        leg.AddBox(&scene, a, a + kRun, 3.65, 6.35, 0.0, z, concrete, concrete);
-        leg.AddBox(&scene, a, a + kRun, 3.5, 3.65, 0.0, z + 0.9, brick, concrete);
-        leg.AddBox(&scene, a, a + kRun, 6.35, 6.5, 0.0, z + 0.9, brick, concrete);
-      }
-      leg.AddBox(&scene, a_platform, a_down, 3.65, 6.35, 0.0, top, brick, slabs);
-      leg.AddBox(&scene, a_platform, a_down, 3.5, 3.65, 0.0, top + 0.9, brick, concrete);
-      leg.AddBox(&scene, a_platform, a_down, 6.35, 6.5, 0.0, top + 0.9, brick, concrete);
-      for (int k = 0; k + 1 < steps; ++k) {
-        const double a = a_down + k * kRun, z = (steps - 1 - k) * kRise;
-        leg.AddBox(&scene, a, a + kRun, 3.65, 6.35, 0.0, z, concrete, concrete);
-        leg.AddBox(&scene, a, a + kRun, 3.5, 3.65, 0.0, z + 0.9, brick, concrete);
-        leg.AddBox(&scene, a, a + kRun, 6.35, 6.5, 0.0, z + 0.9, brick, concrete);
-      }
-      AddFlight(&world.route, leg.At(a_up, kWalkerB), steps, kRise, kRun);
-      AddFlight(&world.route, leg.At(a_down, kWalkerB), steps, -kRise, kRun);
-      terrace_a0 -= 3.0;
-      terrace_a1 += 3.0;
-    }
-    auto near_terrace = [&](double a) { return a > terrace_a0 && a < terrace_a1; };
-
+    Span terrace;
+    if (options.terraces && li % 2 == 0 && leg.length > 50.0) terrace = street.AddTerrace(leg, li);
     for (const int side : {1, -1}) {
-      // Sidewalk and curb between the corners.
-      const auto [sw0, sw1] = leg.SideRange(side, kBuildingLine, 0.0, 10.0);
-      const double curb0 = leg.turn_in != 0 ? kBuildingLine : -10.0;
-      const double curb1 = leg.turn_out != 0 ? leg.length - kBuildingLine : leg.length + 10.0;
-      scene.AddQuad(leg.At3(sw0, side * kRoadHalf, 0.01), leg.Dir3() * (sw1 - sw0),
-                    leg.Left3() * side * (kBuildingLine + 1.5 - kRoadHalf), slabs);
-      leg.AddBox(&scene, curb0, curb1, side * (kRoadHalf - 0.15), side * kRoadHalf, 0.0, 0.12,
-                 concrete, concrete);
-
-      // Buildings along the side, closing the outer corners.
-      const auto [b_begin, b_end] = leg.SideRange(side, kBuildingLine, kDepth, 15.0);
-      double a = b_begin;
-      while (a < b_end - 0.5) {
-        double width = std::min(rng.Uniform(8.0, 20.0), b_end - a);
-        if (b_end - a - width < 4.0) width = b_end - a;
-        const bool at_corner = a < 10.0 || a + width > leg.length - 10.0;
-        const double setback = at_corner ? 0.0 : 0.4 * rng.UniformInt(0, 3);
-        const double height = rng.Uniform(7.0, 20.0);
-        const TextureKind kind = facade_kinds[rng.UniformInt(0, 2)];
-        const int facade = kit.Get(kind, rng.UniformInt(0, 1), rng.Uniform(0.85, 1.1));
-        const double line = kBuildingLine + setback;
-        leg.AddBox(&scene, a, a + width, side * line, side * (line + kDepth), 0.0, height, facade,
-                   concrete);
-        if (side == 1 && !at_corner) {
-          // Posters and signs at eye level on the walker's side.
-          for (double pa = a + rng.Uniform(0.5, 3.0); pa < a + width - 1.5;
-               pa += rng.Uniform(3.0, 7.0)) {
-            if (near_terrace(pa)) continue;
-            const int poster = kit.Get(TextureKind::kPoster, rng.UniformInt(0, 5), 1.0, false);
-            leg.AddWallQuad(&scene, pa, 1.024, line - 0.02, rng.Uniform(0.6, 1.4), 1.024, poster);
-          }
-          // An arcade of pillars in front of some buildings.
-          if (rng.Bernoulli(0.3) && width > 8.0) {
-            for (double pa = a + 1.5; pa < a + width - 1.0; pa += 4.0) {
-              if (near_terrace(pa)) continue;
-              const Eigen::Vector2d c = leg.At(pa, line - 0.35);
-              scene.AddCylinder(Eigen::Vector3d(c.x(), c.y(), 0.0), 0.22, 4.0, concrete, concrete);
-            }
-          }
-        }
-        a += width;
-        if (rng.Bernoulli(0.15) && a < b_end - 10.0 && a > 10.0)
-          a += rng.Uniform(1.5, 3.0);  // alley
-      }
-
-      // Street furniture between the corners.
-      const double f0 = leg.turn_in != 0 ? kBuildingLine + 3.0 : 3.0;
-      const double f1 = leg.turn_out != 0 ? leg.length - kBuildingLine - 3.0 : leg.length - 3.0;
-      for (double fa = f0 + rng.Uniform(0.0, 6.0); fa < f1; fa += rng.Uniform(15.0, 25.0)) {
-        if (side == 1 && near_terrace(fa)) continue;
-        const Eigen::Vector2d c = leg.At(fa, side * (kRoadHalf + 0.3));
-        scene.AddCylinder(Eigen::Vector3d(c.x(), c.y(), 0.0), 0.07, 4.5, metal, metal);
-        leg.AddBox(&scene, fa - 0.3, fa + 0.3, side * (kRoadHalf + 0.2), side * (kRoadHalf + 0.6),
-                   4.4, 4.6, metal, metal);
-      }
-      for (double fa = f0 + rng.Uniform(2.0, 8.0); fa < f1 - 1.0; fa += rng.Uniform(5.0, 14.0)) {
-        if (side == 1 && near_terrace(fa)) continue;
-        const double pick = rng.Uniform();
-        if (pick < 0.45) {
-          // Crates and bins by the building line.
-          const double half = rng.Uniform(0.25, 0.4), height = rng.Uniform(0.5, 1.2);
-          const double yaw = rng.Uniform(-0.5, 0.5);
-          const Eigen::Vector2d c = leg.At(fa, side * (kBuildingLine - 0.6));
-          scene.AddBox(Eigen::Vector3d(c.x(), c.y(), 0.5 * height),
-                       Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
-                       Eigen::Vector3d(half, half, 0.5 * height), rng.Bernoulli(0.5) ? wood : metal,
-                       wood);
-        } else if (pick < 0.7) {
-          // A bench by the curb.
-          leg.AddBox(&scene, fa, fa + 1.6, side * (kRoadHalf + 0.25), side * (kRoadHalf + 0.7), 0.0,
-                     0.45, wood, wood);
-        } else {
-          const Eigen::Vector2d c = leg.At(fa, side * (kRoadHalf + 0.3));
-          scene.AddCylinder(Eigen::Vector3d(c.x(), c.y(), 0.0), 0.1, 0.9, metal, metal);
-        }
-      }
-      // Parked cars in the lane by this curb.
-      for (double fa = f0 + rng.Uniform(0.0, 10.0); fa < f1 - 4.5; fa += rng.Uniform(6.0, 25.0)) {
-        const int car = kit.Get(TextureKind::kCar, rng.UniformInt(0, 2), 1.0, false);
-        leg.AddBox(&scene, fa, fa + 4.0, side * (kRoadHalf - 2.1), side * (kRoadHalf - 0.3), 0.0,
-                   1.45, car, metal);
-      }
+      street.AddSidewalk(leg, side);
+      street.AddBuildings(leg, side, terrace);
+      street.AddFurniture(leg, side, terrace);
+      street.AddParkedCars(leg, side);
     }
   }
   SortFlights(&world.route);
