@@ -8,34 +8,28 @@
 
 namespace ego {
 
-bool FrameSourceOptions::Check(std::string* why) const {
+Status FrameSourceOptions::Validate() const {
   if (!std::isfinite(start_s) || start_s < 0.0) {
-    *why = "--start must be a non-negative number of seconds";
-    return false;
+    return InvalidArgumentError("--start must be a non-negative number of seconds");
   }
   if (std::isnan(end_s) || end_s <= start_s) {
-    *why = "--end must be after --start";
-    return false;
+    return InvalidArgumentError("--end must be after --start");
   }
   if (stride < 1) {
-    *why = "--stride must be at least 1";
-    return false;
+    return InvalidArgumentError("--stride must be at least 1");
   }
   if (max_width < 0 || (max_width > 0 && max_width < 16)) {
-    *why = "--max-width must be 0 (native) or at least 16 pixels";
-    return false;
+    return InvalidArgumentError("--max-width must be 0 (native) or at least 16 pixels");
   }
   if (!std::isfinite(fps) || fps <= 0.0) {
-    *why = "--fps must be a positive frame rate";
-    return false;
+    return InvalidArgumentError("--fps must be a positive frame rate");
   }
-  return true;
+  return Status::Ok();
 }
 
 StatusOr<std::unique_ptr<FrameSource>> OpenFrameSource(const std::string& path,
                                                        const FrameSourceOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(options.Validate());
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
   if (!std::filesystem::exists(status)) return NotFoundError(path + ": no such file or folder");

@@ -32,7 +32,8 @@ struct FrameSourceOptions {
   bool apply_rotation = true;  // Rotate video frames upright by the display-matrix metadata.
   double fps = 30.0;           // Image folders only: frame rate that gives the timestamps [Hz].
 
-  bool Check(std::string* why) const;
+  // InvalidArgument naming the first option out of range (by its CLI flag).
+  Status Validate() const;
 };
 
 // What a source knows about itself before decoding everything.

@@ -198,8 +198,7 @@ class ImageListSource final : public FrameSource {
 StatusOr<std::unique_ptr<FrameSource>> MakeSource(std::vector<ImageEntry> entries,
                                                   const FrameSourceOptions& options,
                                                   FrameSourceInfo info) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(options.Validate());
   if (entries.empty()) return DataLossError(info.path + ": no images");
   info.frame_count = static_cast<int64_t>(entries.size());
   if (entries.size() > 1) {

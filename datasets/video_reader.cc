@@ -648,8 +648,7 @@ class VideoFrameSource final : public FrameSource {
 
 StatusOr<std::unique_ptr<FrameSource>> OpenVideoFile(const std::string& path,
                                                      const FrameSourceOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(options.Validate());
   StatusOr<OpenedInput> input = OpenInput(path);
   if (!input.ok()) return input.status();
   const AVCodecParameters* parameters = input->stream->codecpar;

@@ -66,36 +66,30 @@ bool SupportsPixelFormat(const AVCodec* encoder, AVPixelFormat format) {
 
 }  // namespace
 
-bool VideoWriterOptions::Check(std::string* why) const {
+Status VideoWriterOptions::Validate() const {
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
-    *why = "video size must be positive and even, got " + std::to_string(width) + "x" +
-           std::to_string(height);
-    return false;
+    return InvalidArgumentError("video size must be positive and even, got " +
+                                std::to_string(width) + "x" + std::to_string(height));
   }
   if (!std::isfinite(fps) || fps <= 0.0 || fps > 1000.0) {
-    *why = "video frame rate must be in (0, 1000] Hz";
-    return false;
+    return InvalidArgumentError("video frame rate must be in (0, 1000] Hz");
   }
   if (crf < 0 || crf > 51) {
-    *why = "crf must be in [0, 51]";
-    return false;
+    return InvalidArgumentError("crf must be in [0, 51]");
   }
   static constexpr const char* kPresets[] = {"ultrafast", "superfast", "veryfast", "faster",
                                              "fast",      "medium",    "slow",     "slower",
                                              "veryslow",  "placebo"};
   if (std::find(std::begin(kPresets), std::end(kPresets), preset) == std::end(kPresets)) {
-    *why = "unknown libx264 preset '" + preset + "' (ultrafast ... placebo)";
-    return false;
+    return InvalidArgumentError("unknown libx264 preset '" + preset + "' (ultrafast ... placebo)");
   }
   if (bit_rate < 0) {
-    *why = "bit rate must not be negative";
-    return false;
+    return InvalidArgumentError("bit rate must not be negative");
   }
   if (rotation_deg != 0 && rotation_deg != 90 && rotation_deg != 180 && rotation_deg != 270) {
-    *why = "rotation must be 0, 90, 180 or 270 degrees";
-    return false;
+    return InvalidArgumentError("rotation must be 0, 90, 180 or 270 degrees");
   }
-  return true;
+  return Status::Ok();
 }
 
 struct VideoWriter::Impl {
@@ -219,7 +213,9 @@ StatusOr<std::unique_ptr<VideoWriter>> VideoWriter::Open(const std::string& path
                                                          const VideoWriterOptions& options) {
   internal::RouteLibavLogging();
   std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError(path + ": " + why);
+  if (Status status = options.Validate(); !status.ok()) {
+    return InvalidArgumentError(path + ": " + status.message());
+  }
   const std::string muxer_name = MuxerForPath(path);
   if (muxer_name.empty()) {
     return InvalidArgumentError(path + ": unknown video file extension (use .mp4, .mkv or .avi)");

@@ -26,7 +26,8 @@ struct VideoWriterOptions {
   int rotation_deg = 0;             // Display-matrix rotation a player applies, clockwise
                                     // (0, 90, 180, 270); written as stream side data.
 
-  bool Check(std::string* why) const;
+  // InvalidArgument naming the first option out of range.
+  Status Validate() const;
 };
 
 // The frame rate a video of `fps` frames per second is written with, as the

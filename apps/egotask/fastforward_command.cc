@@ -232,7 +232,7 @@ int RunFastForward(int argc, char** argv) {
     writer_options.height -= writer_options.height % 2;
     writer_options.fps = output_fps > 0.0 ? output_fps : (source_fps > 0.0 ? source_fps : 30.0);
     writer_options.bit_rate = static_cast<int64_t>(std::llround(bitrate_kbps * 1000.0));
-    if (!writer_options.Check(&why)) return usage(why);
+    if (Status status = writer_options.Validate(); !status.ok()) return usage(status.message());
     StatusOr<std::unique_ptr<VideoWriter>> writer = VideoWriter::Open(output, writer_options);
     if (!writer.ok()) return Fail(kCommand, writer.status());
 

@@ -357,8 +357,7 @@ Status Synthesize(const SynthArgs& args, bool verbose_progress, Timing* timing) 
   // keep every visible detail below 480 pixels of width.
   scenario_options.texture_size =
       args.texture_size > 0 ? args.texture_size : (args.width >= 480 ? 1024 : 512);
-  std::string why;
-  if (!scenario_options.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(scenario_options.Validate());
 
   TemporaryDir temporary;
   if (Status status = temporary.Create(target); !status.ok()) return status;
@@ -382,10 +381,10 @@ Status Synthesize(const SynthArgs& args, bool verbose_progress, Timing* timing) 
   render.sensor_noise = !args.no_noise;
   render.exposure_drift = true;
   render.seed = args.seed;
-  if (!render.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(render.Validate());
   const synth::SynthCamera camera =
       synth::DefaultHeadCamera(args.width, args.height, !args.no_distortion);
-  if (!camera.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(camera.Validate());
   synth::Renderer renderer(scenario->world->scene, camera, render);
 
   // Frame i at i * den / num seconds: the video's pts times its time base,

@@ -103,22 +103,19 @@ bool SynthCamera::Unproject(const Eigen::Vector2d& pixel, Eigen::Vector3d* ray_i
   return true;
 }
 
-bool SynthCamera::Check(std::string* why) const {
-  auto fail = [&](const char* message) {
-    if (why) *why = message;
-    return false;
-  };
-  if (width < 8 || height < 8) return fail("camera size must be at least 8x8 pixels");
-  if (!(fx > 0.0) || !(fy > 0.0)) return fail("focal lengths must be positive");
+Status SynthCamera::Validate() const {
+  if (width < 8 || height < 8)
+    return InvalidArgumentError("camera size must be at least 8x8 pixels");
+  if (!(fx > 0.0) || !(fy > 0.0)) return InvalidArgumentError("focal lengths must be positive");
   if (model == Model::kFisheye) {
     // Every pixel of the image must map to a ray (corners included).
     const double corner_x = std::max(cx, width - 1 - cx) / fx;
     const double corner_y = std::max(cy, height - 1 - cy) / fy;
     if (std::hypot(corner_x, corner_y) > DistortTheta(k, MaxTheta())) {
-      return fail("fisheye image corners lie beyond the model's valid angle");
+      return InvalidArgumentError("fisheye image corners lie beyond the model's valid angle");
     }
   }
-  return true;
+  return Status::Ok();
 }
 
 }  // namespace ego::synth

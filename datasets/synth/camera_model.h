@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "core/base/status.h"
+
 namespace ego::synth {
 
 // The camera of the synthetic generator: pinhole, or equidistant fisheye in
@@ -44,7 +46,9 @@ struct SynthCamera {
   // Largest theta (radians) the model is used for: theta_d is monotonic below it.
   double MaxTheta() const;
 
-  bool Check(std::string* why) const;
+  // InvalidArgument when the size or focal lengths are out of range or a
+  // fisheye's image corners lie beyond the valid angle.
+  Status Validate() const;
 };
 
 }  // namespace ego::synth

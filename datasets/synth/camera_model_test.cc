@@ -12,8 +12,8 @@ namespace {
 
 TEST(CameraModelTest, FisheyeRoundTripsOverTheFieldOfView) {
   const SynthCamera camera = SynthCamera::Fisheye(640, 480, 110.0);
-  std::string why;
-  ASSERT_TRUE(camera.Check(&why)) << why;
+  const Status status = camera.Validate();
+  ASSERT_TRUE(status.ok()) << status.message();
   const double max_theta = camera.MaxTheta();
   ASSERT_GT(max_theta, 75.0 * M_PI / 180.0);  // beyond the image diagonal
   int tested = 0;
@@ -96,9 +96,9 @@ TEST(CameraModelTest, AgreesWithCoreModelsOfTheSameParameters) {
 TEST(CameraModelTest, CheckRejectsFisheyeCornersBeyondTheModel) {
   SynthCamera camera = SynthCamera::Fisheye(640, 480, 110.0);
   camera.fx = camera.fy = 60.0;  // corners would need theta far beyond 100 degrees
-  std::string why;
-  EXPECT_FALSE(camera.Check(&why));
-  EXPECT_FALSE(why.empty());
+  const Status status = camera.Validate();
+  EXPECT_EQ(status.code(), StatusCode::kInvalidArgument);
+  EXPECT_FALSE(status.message().empty());
 }
 
 }  // namespace

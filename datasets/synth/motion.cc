@@ -135,46 +135,48 @@ const char* ActivityName(Activity activity) {
   return "unknown";
 }
 
-bool HeadMotionOptions::Check(std::string* why) const {
-  auto fail = [&](const char* message) {
-    if (why) *why = message;
-    return false;
-  };
-  if (!(fps >= 1.0 && fps <= 1000.0)) return fail("fps must be in [1, 1000]");
-  if (num_frames < 1 || num_frames > 10000000) return fail("num_frames must be in [1, 1e7]");
-  if (!(sample_rate_hz >= 4.0 * fps)) return fail("sample_rate_hz must be at least 4 x fps");
+Status HeadMotionOptions::Validate() const {
+  if (!(fps >= 1.0 && fps <= 1000.0)) return InvalidArgumentError("fps must be in [1, 1000]");
+  if (num_frames < 1 || num_frames > 10000000)
+    return InvalidArgumentError("num_frames must be in [1, 1e7]");
+  if (!(sample_rate_hz >= 4.0 * fps))
+    return InvalidArgumentError("sample_rate_hz must be at least 4 x fps");
   if (!(eye_height_m > 0.5 && eye_height_m < 3.0))
-    return fail("eye_height_m must be in (0.5, 3) m");
+    return InvalidArgumentError("eye_height_m must be in (0.5, 3) m");
   if (!(walk_speed_min > 0.1 && walk_speed_min <= walk_speed_max))
-    return fail("bad walking speed range");
+    return InvalidArgumentError("bad walking speed range");
   if (!(step_frequency_min > 0.5 && step_frequency_min <= step_frequency_max)) {
-    return fail("bad step frequency range");
+    return InvalidArgumentError("bad step frequency range");
   }
-  if (!(stairs_step_frequency > 0.5)) return fail("stairs_step_frequency must exceed 0.5 Hz");
-  if (!(bob_min_m >= 0.0 && bob_min_m <= bob_max_m)) return fail("bad bob range");
-  if (!(sway_min_m >= 0.0 && sway_min_m <= sway_max_m)) return fail("bad sway range");
+  if (!(stairs_step_frequency > 0.5))
+    return InvalidArgumentError("stairs_step_frequency must exceed 0.5 Hz");
+  if (!(bob_min_m >= 0.0 && bob_min_m <= bob_max_m)) return InvalidArgumentError("bad bob range");
+  if (!(sway_min_m >= 0.0 && sway_min_m <= sway_max_m))
+    return InvalidArgumentError("bad sway range");
   if (!(sweep_span_min_deg >= 0.0 && sweep_span_min_deg <= sweep_span_max_deg))
-    return fail("bad sweep span range");
+    return InvalidArgumentError("bad sweep span range");
   if (!(sweep_frequency_min > 0.0 && sweep_frequency_min <= sweep_frequency_max)) {
-    return fail("bad sweep frequency range");
+    return InvalidArgumentError("bad sweep frequency range");
   }
-  if (glance_rate_hz < 0.0) return fail("glance_rate_hz must be non-negative");
+  if (glance_rate_hz < 0.0) return InvalidArgumentError("glance_rate_hz must be non-negative");
   if (!(glance_min_deg > 0.0 && glance_min_deg <= glance_max_deg))
-    return fail("bad glance amplitude range");
+    return InvalidArgumentError("bad glance amplitude range");
   if (!(glance_peak_min_deg_s > 0.0 && glance_peak_min_deg_s <= glance_peak_max_deg_s)) {
-    return fail("bad glance peak speed range");
+    return InvalidArgumentError("bad glance peak speed range");
   }
-  if (!(glance_max_rise_s > 0.05)) return fail("glance_max_rise_s must exceed 0.05 s");
+  if (!(glance_max_rise_s > 0.05))
+    return InvalidArgumentError("glance_max_rise_s must exceed 0.05 s");
   if (glance_min_deg / ((1.0 - kGlanceRamp) * glance_max_rise_s) > glance_peak_max_deg_s) {
-    return fail(
+    return InvalidArgumentError(
         "the smallest glance cannot turn within glance_max_rise_s below the peak speed limit");
   }
   if (!(standing_speed_m_s >= 0.0 && standing_speed_m_s < walk_speed_min))
-    return fail("standing_speed_m_s must be in [0, walk_speed_min)");
+    return InvalidArgumentError("standing_speed_m_s must be in [0, walk_speed_min)");
   if (!(fixation_min_s > 0.0 && fixation_min_s <= fixation_max_s))
-    return fail("bad fixation duration range");
-  if (fixation_tremor_deg < 0.0) return fail("fixation_tremor_deg must be non-negative");
-  return true;
+    return InvalidArgumentError("bad fixation duration range");
+  if (fixation_tremor_deg < 0.0)
+    return InvalidArgumentError("fixation_tremor_deg must be non-negative");
+  return Status::Ok();
 }
 
 HeadTrajectory::Sample HeadTrajectory::Interpolate(double time_s) const {
@@ -698,8 +700,9 @@ void HeadMotionBuilder::LabelFrames() {
 
 StatusOr<HeadTrajectory> GenerateHeadMotion(const World& world, const std::vector<Episode>& plan,
                                             const HeadMotionOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("head motion: " + why);
+  if (Status status = options.Validate(); !status.ok()) {
+    return InvalidArgumentError("head motion: " + status.message());
+  }
   EGO_RETURN_IF_ERROR(ValidatePlan(plan));
   if (!(world.route.path.length() > 1.0)) {
     return InvalidArgumentError("head motion: the world has no route");

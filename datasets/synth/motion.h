@@ -67,7 +67,8 @@ struct HeadMotionOptions {
   // cannot be told from standing by anything on the head.
   double standing_speed_m_s = 0.05;
 
-  bool Check(std::string* why) const;
+  // InvalidArgument naming the first option or range out of bounds.
+  Status Validate() const;
 };
 
 struct FrameLabel {

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cassert>
 #include <cmath>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
 
+#include "core/base/check.h"
 #include "datasets/synth/random.h"
 
 namespace ego::synth {
@@ -95,30 +95,30 @@ class RowPool {
 
 }  // namespace internal
 
-bool RenderOptions::Check(std::string* why) const {
-  auto fail = [&](const char* message) {
-    if (why) *why = message;
-    return false;
-  };
-  if (num_threads < 1 || num_threads > 256) return fail("num_threads must be in [1, 256]");
-  if (supersampling < 1 || supersampling > 8) return fail("supersampling must be in [1, 8]");
-  if (!(max_distance_m > 0.0)) return fail("max_distance_m must be positive");
+Status RenderOptions::Validate() const {
+  if (num_threads < 1 || num_threads > 256)
+    return InvalidArgumentError("num_threads must be in [1, 256]");
+  if (supersampling < 1 || supersampling > 8)
+    return InvalidArgumentError("supersampling must be in [1, 8]");
+  if (!(max_distance_m > 0.0)) return InvalidArgumentError("max_distance_m must be positive");
   if (motion_blur && (blur_samples < 2 || blur_samples > 64))
-    return fail("blur_samples must be in [2, 64]");
+    return InvalidArgumentError("blur_samples must be in [2, 64]");
   if (motion_blur && !(shutter_s > 0.0 && shutter_s < 1.0))
-    return fail("shutter_s must be in (0, 1) s");
-  if (read_noise < 0.0 || shot_noise < 0.0) return fail("noise levels must be non-negative");
+    return InvalidArgumentError("shutter_s must be in (0, 1) s");
+  if (read_noise < 0.0 || shot_noise < 0.0)
+    return InvalidArgumentError("noise levels must be non-negative");
   if (drift_amplitude < 0.0 || drift_amplitude > 0.5)
-    return fail("drift_amplitude must be in [0, 0.5]");
-  if (!(drift_period_s > 0.0)) return fail("drift_period_s must be positive");
-  if (vignetting < 0.0 || vignetting > 0.9) return fail("vignetting must be in [0, 0.9]");
-  if (!(exposure > 0.0)) return fail("exposure must be positive");
-  return true;
+    return InvalidArgumentError("drift_amplitude must be in [0, 0.5]");
+  if (!(drift_period_s > 0.0)) return InvalidArgumentError("drift_period_s must be positive");
+  if (vignetting < 0.0 || vignetting > 0.9)
+    return InvalidArgumentError("vignetting must be in [0, 0.9]");
+  if (!(exposure > 0.0)) return InvalidArgumentError("exposure must be positive");
+  return Status::Ok();
 }
 
 Renderer::Renderer(const Scene& scene, const SynthCamera& camera, const RenderOptions& options)
     : scene_(scene), camera_(camera), options_(options) {
-  assert(options_.Check(nullptr) && camera_.Check(nullptr));
+  EGO_CHECK(options_.Validate().ok() && camera_.Validate().ok());
   pool_ = std::make_unique<internal::RowPool>(options_.num_threads);
   const int w = camera_.width, h = camera_.height, ss = options_.supersampling;
   samples_per_pixel_ = ss * ss;

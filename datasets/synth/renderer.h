@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/base/status.h"
 #include "core/geometry/se3.h"
 #include "datasets/synth/camera_model.h"
 #include "datasets/synth/scene.h"
@@ -35,7 +36,8 @@ struct RenderOptions {
   double exposure = 1.0;     // grey level = 255 * exposure * gain * radiance
   uint64_t seed = 1;         // noise and drift phases
 
-  bool Check(std::string* why) const;
+  // InvalidArgument naming the first option out of range.
+  Status Validate() const;
 };
 
 // One rendered frame. `depth` is z in the camera frame (metres) of the

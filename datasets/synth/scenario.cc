@@ -28,18 +28,16 @@ std::vector<Episode> WalkAndStopPlan(Rng* rng, double seconds, double walk_min, 
 
 }  // namespace
 
-bool ScenarioOptions::Check(std::string* why) const {
-  auto fail = [&](const std::string& message) {
-    if (why) *why = message;
-    return false;
-  };
-  if (DefaultScenarioFrames(name) == 0) return fail("unknown scenario '" + name + "'");
-  if (num_frames < 0 || num_frames > 1000000) return fail("num_frames must be in [0, 1e6]");
-  if (!(fps >= 1.0 && fps <= 240.0)) return fail("fps must be in [1, 240]");
+Status ScenarioOptions::Validate() const {
+  if (DefaultScenarioFrames(name) == 0)
+    return InvalidArgumentError("unknown scenario '" + name + "'");
+  if (num_frames < 0 || num_frames > 1000000)
+    return InvalidArgumentError("num_frames must be in [0, 1e6]");
+  if (!(fps >= 1.0 && fps <= 240.0)) return InvalidArgumentError("fps must be in [1, 240]");
   if (texture_size < 64 || texture_size > 4096 || (texture_size & (texture_size - 1)) != 0) {
-    return fail("texture_size must be a power of two in [64, 4096]");
+    return InvalidArgumentError("texture_size must be a power of two in [64, 4096]");
   }
-  return true;
+  return Status::Ok();
 }
 
 const std::vector<std::string>& ScenarioNames() {
@@ -62,8 +60,9 @@ SynthCamera DefaultHeadCamera(int width, int height, bool distortion) {
 }
 
 StatusOr<Scenario> BuildScenario(const ScenarioOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("synth: " + why);
+  if (Status status = options.Validate(); !status.ok()) {
+    return InvalidArgumentError("synth: " + status.message());
+  }
   Scenario scenario;
   scenario.name = options.name;
   HeadMotionOptions& motion = scenario.motion_options;

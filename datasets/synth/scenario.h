@@ -26,7 +26,8 @@ struct ScenarioOptions {
   uint64_t seed = 1;        // world layout, textures and head motion
   int texture_size = 1024;  // texels per texture tile side (power of two)
 
-  bool Check(std::string* why) const;
+  // InvalidArgument for an unknown scenario or an option out of range.
+  Status Validate() const;
 };
 
 struct Scenario {

@@ -328,16 +328,14 @@ void StreetBuilder::AddParkedCars(const Leg& leg, int side) {
 
 }  // namespace
 
-bool WorldOptions::Check(std::string* why) const {
+Status WorldOptions::Validate() const {
   if (texture_size < 64 || texture_size > 4096 || (texture_size & (texture_size - 1)) != 0) {
-    if (why) *why = "texture_size must be a power of two in [64, 4096]";
-    return false;
+    return InvalidArgumentError("texture_size must be a power of two in [64, 4096]");
   }
   if (!(min_route_length_m > 0.0) || min_route_length_m > 20000.0) {
-    if (why) *why = "min_route_length_m must be in (0, 20000] m";
-    return false;
+    return InvalidArgumentError("min_route_length_m must be in (0, 20000] m");
   }
-  return true;
+  return Status::Ok();
 }
 
 World BuildStreetWorld(const WorldOptions& options) {

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/base/status.h"
 #include "datasets/synth/scene.h"
 
 namespace ego::synth {
@@ -13,7 +14,8 @@ struct WorldOptions {
   double min_route_length_m = 80.0;  // the walking route is at least this long (metres)
   bool terraces = false;             // street: raised terraces with stair flights on the route
 
-  bool Check(std::string* why) const;
+  // InvalidArgument naming the first option out of range.
+  Status Validate() const;
 };
 
 // A city route: straight streets of 40-90 m, alternately turning left and
