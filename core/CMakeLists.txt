@@ -1,5 +1,6 @@
 add_subdirectory(base)
 add_subdirectory(geometry)
+add_subdirectory(types)
 add_subdirectory(camera)
 add_subdirectory(image)
 add_subdirectory(vo)

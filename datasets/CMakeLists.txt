@@ -17,6 +17,7 @@ egotask_add_library(ego_datasets
     ego_base
     ego_camera
     ego_geometry
+    ego_types
     ${OpenCV_LIBS}
     Eigen3::Eigen
   PRIVATE_DEPS

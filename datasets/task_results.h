@@ -1,56 +1,15 @@
 #pragma once
 
-#include <Eigen/Core>
-
 #include <string>
 #include <vector>
 
 #include "core/base/status.h"
+#include "core/types/task_results.h"
 
 namespace ego {
 
-// The result files of the tasks (docs/formats.md), read by `egotask eval`
-// and `egotask report`, written by the task commands.
-
-// segment: labels "stationary" | "transit"; stairs: "static" | "stairs".
-struct FrameClassification {
-  static constexpr const char* kSegmentFormat = "egotask.segment/1";
-  static constexpr const char* kStairsFormat = "egotask.stairs/1";
-
-  struct Frame {
-    int64_t index = 0;
-    double timestamp_s = 0.0;
-    std::string label;
-    double probability = -1.0;  // Of the label; < 0 when not given.
-  };
-  struct Segment {
-    double start_s = 0.0;
-    double end_s = 0.0;
-    std::string label;
-  };
-  std::string format;  // kSegmentFormat or kStairsFormat.
-  double fps = 0.0;
-  std::vector<Frame> frames;
-  std::vector<Segment> segments;
-};
-
-struct FixationResult {
-  static constexpr const char* kFormat = "egotask.gaze/1";
-  struct Fixation {
-    double start_s = 0.0;
-    double end_s = 0.0;
-    Eigen::Vector3d point_in_world = Eigen::Vector3d::Zero();
-    std::vector<int64_t> frames;
-  };
-  std::vector<Fixation> fixations;
-};
-
-struct FastForwardResult {
-  static constexpr const char* kFormat = "egotask.fastforward/1";
-  double speedup = 0.0;                  // Requested.
-  std::string method;                    // "egosampling", "hyperlapse", "uniform".
-  std::vector<int64_t> selected_frames;  // Increasing source frame indices.
-};
+// Reading and writing task results (the types: core/types/task_results.h).
+// Formats: docs/formats.md.
 
 StatusOr<FrameClassification> ReadFrameClassificationJson(const std::string& path);
 Status WriteFrameClassificationJson(const std::string& path, const FrameClassification& result);

@@ -27,10 +27,6 @@ namespace fs = std::filesystem;
 // orthonormal matrix are not rounding but a wrong column or a wrong format.
 constexpr double kUnitTolerance = 1e-2;
 
-// Timestamps of a summary's per-frame records and the TUM file agree to the
-// 9 decimals written, far below this.
-constexpr double kTimestampMatchTolerance = 1e-6;
-
 std::string Where(const std::string& path, int line) {
   return path + ":" + std::to_string(line) + ": ";
 }
@@ -415,25 +411,6 @@ StatusOr<TrajectorySummary> SummaryFromJson(const std::string& path, const Json&
 
 }  // namespace
 
-const char* PoseStatusName(PoseStatus status) {
-  switch (status) {
-    case PoseStatus::kTracked:
-      return "tracked";
-    case PoseStatus::kInterpolated:
-      return "interpolated";
-    case PoseStatus::kLost:
-      return "lost";
-  }
-  return "unknown";
-}
-
-std::optional<PoseStatus> ParsePoseStatus(std::string_view name) {
-  for (PoseStatus status : {PoseStatus::kTracked, PoseStatus::kInterpolated, PoseStatus::kLost}) {
-    if (name == PoseStatusName(status)) return status;
-  }
-  return std::nullopt;
-}
-
 const char* TrajectoryFormatName(TrajectoryFormat format) {
   switch (format) {
     case TrajectoryFormat::kTum:
@@ -533,41 +510,6 @@ Status WriteTumTrajectory(const std::string& path, const Trajectory& trajectory)
   return WriteFileAtomically(path, text);
 }
 
-TrajectorySummary SummarizeTrajectory(const Trajectory& trajectory) {
-  TrajectorySummary summary;
-  summary.frames = static_cast<int64_t>(trajectory.poses.size());
-  std::set<int> keyframes;
-  const TrajectoryPose* previous_known = nullptr;
-  for (const TrajectoryPose& pose : trajectory.poses) {
-    switch (pose.status) {
-      case PoseStatus::kTracked:
-        ++summary.tracked;
-        break;
-      case PoseStatus::kInterpolated:
-        ++summary.interpolated;
-        break;
-      case PoseStatus::kLost:
-        ++summary.lost;
-        break;
-    }
-    if (pose.keyframe_id >= 0) keyframes.insert(pose.keyframe_id);
-    if (pose.status != PoseStatus::kLost) {
-      if (previous_known != nullptr) {
-        summary.path_length +=
-            (pose.world_from_cam.translation() - previous_known->world_from_cam.translation())
-                .norm();
-      }
-      previous_known = &pose;
-    }
-    summary.per_frame.push_back({pose.timestamp_s, pose.status, pose.keyframe_id, pose.quality});
-  }
-  summary.keyframes = static_cast<int64_t>(keyframes.size());
-  if (!trajectory.poses.empty()) {
-    summary.duration_s = trajectory.poses.back().timestamp_s - trajectory.poses.front().timestamp_s;
-  }
-  return summary;
-}
-
 Status WriteTrajectorySummaryJson(const std::string& path, const TrajectorySummary& summary) {
   return WriteFileAtomically(path, SummaryToJson(summary).dump(2) + "\n");
 }
@@ -591,29 +533,6 @@ std::string TrajectorySummaryPathFor(const std::string& trajectory_path) {
   fs::path path(trajectory_path);
   path.replace_extension(".summary.json");
   return path.string();
-}
-
-Status MergeFrameRecords(const TrajectorySummary& summary, Trajectory* trajectory) {
-  if (summary.per_frame.size() != trajectory->poses.size()) {
-    return InvalidArgumentError("the summary has " + std::to_string(summary.per_frame.size()) +
-                                " per-frame records but the trajectory " +
-                                std::to_string(trajectory->poses.size()) + " poses");
-  }
-  for (size_t i = 0; i < summary.per_frame.size(); ++i) {
-    const double difference =
-        std::abs(summary.per_frame[i].timestamp_s - trajectory->poses[i].timestamp_s);
-    if (!(difference <= kTimestampMatchTolerance)) {
-      return InvalidArgumentError("frame " + std::to_string(i) +
-                                  ": the summary and the trajectory disagree on the timestamp");
-    }
-  }
-  for (size_t i = 0; i < summary.per_frame.size(); ++i) {
-    TrajectoryPose& pose = trajectory->poses[i];
-    pose.status = summary.per_frame[i].status;
-    pose.keyframe_id = summary.per_frame[i].keyframe_id;
-    pose.quality = summary.per_frame[i].quality;
-  }
-  return Status::Ok();
 }
 
 StatusOr<Trajectory> ReadTrajectoryWithSummary(const std::string& path) {

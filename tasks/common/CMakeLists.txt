@@ -12,10 +12,11 @@ egotask_add_library(ego_task_common
   PUBLIC_DEPS
     ego_base
     ego_geometry
-    ego_datasets
+    ego_types
     nlohmann_json::nlohmann_json
     ${OpenCV_LIBS}
   PRIVATE_DEPS
+    ego_datasets
     Libsvm::libsvm
 )
 

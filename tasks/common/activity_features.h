@@ -30,8 +30,8 @@
 #include <vector>
 
 #include "core/base/status.h"
-#include "datasets/labels.h"
-#include "datasets/trajectory.h"
+#include "core/types/labels.h"
+#include "core/types/trajectory.h"
 #include "tasks/common/displacement_curves.h"
 
 namespace ego {

@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "datasets/labels.h"
+
 namespace ego {
 namespace {
 

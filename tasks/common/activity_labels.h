@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "core/base/status.h"
-#include "datasets/labels.h"
+#include "core/types/labels.h"
 #include "tasks/common/activity_features.h"
 
 namespace ego {

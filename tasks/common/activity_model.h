@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/base/status.h"
-#include "datasets/task_results.h"
+#include "core/types/task_results.h"
 #include "tasks/common/activity_features.h"
 #include "tasks/common/svm_classifier.h"
 #include "tasks/common/temporal_smoothing.h"

@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "datasets/labels.h"
-#include "datasets/trajectory.h"
+#include "core/types/labels.h"
+#include "core/types/trajectory.h"
 
 namespace ego::testing {
 

@@ -7,7 +7,7 @@ egotask_add_library(ego_eval
   PUBLIC_DEPS
     ego_base
     ego_geometry
-    ego_datasets
+    ego_types
     ${OpenCV_LIBS}
 )
 

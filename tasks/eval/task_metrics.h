@@ -6,8 +6,8 @@
 
 #include "core/base/status.h"
 #include "core/geometry/se3.h"
-#include "datasets/labels.h"
-#include "datasets/task_results.h"
+#include "core/types/labels.h"
+#include "core/types/task_results.h"
 
 namespace ego {
 

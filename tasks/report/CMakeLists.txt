@@ -5,7 +5,7 @@ egotask_add_library(ego_report
     report_html.cc
   PUBLIC_DEPS
     ego_base
-    ego_datasets
+    ego_types
     ${OpenCV_LIBS}
 )
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "datasets/trajectory.h"
+#include "core/types/trajectory.h"
 
 namespace ego {
 

@@ -6,8 +6,8 @@
 // egomotion, smoothed over time. Features and model: tasks/common.
 
 #include "core/base/status.h"
-#include "datasets/task_results.h"
-#include "datasets/trajectory.h"
+#include "core/types/task_results.h"
+#include "core/types/trajectory.h"
 #include "tasks/common/activity_model.h"
 
 namespace ego {

@@ -6,8 +6,8 @@
 // the window) of the egomotion, smoothed over time. Model: tasks/common.
 
 #include "core/base/status.h"
-#include "datasets/task_results.h"
-#include "datasets/trajectory.h"
+#include "core/types/task_results.h"
+#include "core/types/trajectory.h"
 #include "tasks/common/activity_model.h"
 
 namespace ego {
