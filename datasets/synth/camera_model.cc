@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/base/math.h"
+
 namespace ego::synth {
 namespace {
 
-constexpr double kThetaCap = 100.0 * M_PI / 180.0;
+constexpr double kThetaCap = DegToRad(100.0);
 
 double DistortTheta(const std::array<double, 4>& k, double theta) {
   const double t2 = theta * theta;
@@ -25,7 +27,7 @@ SynthCamera SynthCamera::Pinhole(int width, int height, double horizontal_fov_de
   camera.model = Model::kPinhole;
   camera.width = width;
   camera.height = height;
-  camera.fx = camera.fy = 0.5 * width / std::tan(0.5 * horizontal_fov_deg * M_PI / 180.0);
+  camera.fx = camera.fy = 0.5 * width / std::tan(DegToRad(0.5 * horizontal_fov_deg));
   camera.cx = 0.5 * (width - 1);
   camera.cy = 0.5 * (height - 1);
   camera.k = {0.0, 0.0, 0.0, 0.0};
@@ -39,7 +41,7 @@ SynthCamera SynthCamera::Fisheye(int width, int height, double horizontal_fov_de
   camera.height = height;
   // Mild terms of the size found in calibrations of GoPro-like lenses.
   camera.k = {0.035, -0.008, 0.002, -0.0003};
-  const double theta_edge = 0.5 * horizontal_fov_deg * M_PI / 180.0;
+  const double theta_edge = DegToRad(0.5 * horizontal_fov_deg);
   camera.fx = camera.fy = 0.5 * width / DistortTheta(camera.k, theta_edge);
   camera.cx = 0.5 * (width - 1);
   camera.cy = 0.5 * (height - 1);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/base/math.h"
 #include "core/camera/equidistant_camera.h"
 #include "core/camera/pinhole_camera.h"
 
@@ -15,7 +16,7 @@ TEST(CameraModelTest, FisheyeRoundTripsOverTheFieldOfView) {
   const Status status = camera.Validate();
   ASSERT_TRUE(status.ok()) << status.message();
   const double max_theta = camera.MaxTheta();
-  ASSERT_GT(max_theta, 75.0 * M_PI / 180.0);  // beyond the image diagonal
+  ASSERT_GT(max_theta, DegToRad(75.0));  // beyond the image diagonal
   int tested = 0;
   for (double theta = 0.0; theta <= 0.99 * max_theta; theta += 0.01) {
     for (double phi = -M_PI; phi < M_PI; phi += 0.1) {
@@ -37,7 +38,7 @@ TEST(CameraModelTest, FisheyeHasTheRequestedHorizontalFieldOfView) {
   Eigen::Vector3d left, right;
   ASSERT_TRUE(camera.Unproject(Eigen::Vector2d(-0.5, camera.cy), &left));
   ASSERT_TRUE(camera.Unproject(Eigen::Vector2d(639.5, camera.cy), &right));
-  const double fov = std::acos(left.dot(right)) * 180.0 / M_PI;
+  const double fov = RadToDeg(std::acos(left.dot(right)));
   EXPECT_NEAR(fov, 110.0, 0.5);
   // Distortion is real: a pinhole of the same focal length would see less.
   EXPECT_GT(std::abs(camera.k[0]) + std::abs(camera.k[1]), 0.0);

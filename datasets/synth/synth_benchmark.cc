@@ -2,7 +2,6 @@
 //   synth_benchmark [scenario] [frames] [width] [height] [threads] [--blur] [--ss N]
 // Prints one line per configuration: frames per second over the frames rendered.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -10,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "core/base/timing.h"
 #include "datasets/synth/renderer.h"
 #include "datasets/synth/scenario.h"
 
@@ -50,14 +50,13 @@ int main(int argc, char** argv) {
     }
   }
   scenario_options.num_frames = frames;
-  const auto t_build = std::chrono::steady_clock::now();
+  const auto t_build = ego::SteadyClock::now();
   ego::StatusOr<Scenario> scenario = BuildScenario(scenario_options);
   if (!scenario.ok()) {
     std::fprintf(stderr, "synth_benchmark: %s\n", scenario.status().ToString().c_str());
     return 1;
   }
-  const double build_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
+  const double build_s = ego::SecondsSince(t_build);
   RenderOptions render_options;
   render_options.num_threads = threads;
   render_options.motion_blur = blur;
@@ -69,14 +68,13 @@ int main(int argc, char** argv) {
   const HeadTrajectory& trajectory = scenario->trajectory;
   const auto pose_at = [&](double t) { return trajectory.WorldFromCamAt(t); };
   uint64_t checksum = 0;
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = ego::SteadyClock::now();
   const std::clock_t cpu0 = std::clock();
   for (int i = 0; i < frames; ++i) {
     const RenderedFrame frame = renderer.RenderFrame(pose_at, trajectory.FrameTime(i), i);
     checksum += static_cast<uint64_t>(cv::sum(frame.image)[0]);
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = ego::SecondsSince(t0);
   // CPU time is robust to other processes on the machine: frames per second
   // of all threads' CPU time, i.e. what an idle machine reaches per core.
   const double cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
