@@ -358,8 +358,9 @@ int RunFastForward(int argc, char** argv) {
     StatusOr<std::optional<RotationStabilizer>> stabilizer = CreateStabilizer(options, *selection);
     if (!stabilizer.ok()) return Fail(kCommand, stabilizer.status());
     const VideoWriterOptions writer = OutputWriterOptions(options, *selection, *stabilizer);
-    std::string why;
-    if (!writer.Check(&why)) return UsageError(InvalidArgumentError(why));
+    if (Status valid = writer.Validate(); !valid.ok()) {
+      return UsageError(InvalidArgumentError(valid.message()));
+    }
     StatusOr<EncodedVideo> written = EncodeFastForward(options, *selection, *stabilizer, writer);
     if (!written.ok()) return Fail(kCommand, written.status());
     encoded = std::move(written).value();

@@ -338,8 +338,7 @@ StatusOr<synth::ScenarioOptions> ScenarioOptionsFor(const SynthArgs& args,
   // keep every visible detail below 480 pixels of width.
   scenario_options.texture_size =
       args.texture_size > 0 ? args.texture_size : (args.width >= 480 ? 1024 : 512);
-  std::string why;
-  if (!scenario_options.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(scenario_options.Validate());
   return scenario_options;
 }
 
@@ -357,19 +356,19 @@ synth::RenderOptions RenderOptionsFor(const SynthArgs& args) {
 
 // The ground-truth pose of a frame, its quaternion in the hemisphere of the
 // previous pose's.
-TrajectoryPose GroundTruthPose(const synth::RigidPose& world_from_cam, double t,
+TrajectoryPose GroundTruthPose(const SE3d& world_from_cam, double t,
                                const Trajectory& groundtruth) {
   TrajectoryPose pose;
   pose.timestamp_s = t;
   // q and -q are the same rotation; keeping consecutive quaternions in one
   // hemisphere makes the file's columns smooth for plots and tools.
-  Eigen::Quaterniond rotation = world_from_cam.rotation.normalized();
+  Eigen::Quaterniond rotation = world_from_cam.rotation().quaternion().normalized();
   if (!groundtruth.poses.empty() &&
       groundtruth.poses.back().world_from_cam.rotation().quaternion().coeffs().dot(
           rotation.coeffs()) < 0.0) {
     rotation.coeffs() = -rotation.coeffs();
   }
-  pose.world_from_cam = SE3d(rotation, world_from_cam.translation);
+  pose.world_from_cam = SE3d(rotation, world_from_cam.translation());
   return pose;
 }
 
@@ -481,11 +480,10 @@ Status Synthesize(const SynthArgs& args, bool verbose_progress, SynthTiming* tim
   timing->build_s = SecondsSince(start);
 
   const synth::RenderOptions render = RenderOptionsFor(args);
-  std::string why;
-  if (!render.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(render.Validate());
   const synth::SynthCamera camera =
       synth::DefaultHeadCamera(args.width, args.height, !args.no_distortion);
-  if (!camera.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(camera.Validate());
   synth::Renderer renderer(scenario.world->scene, camera, render);
   const std::vector<double> timestamps = FrameTimestamps(head.num_frames(), rate);
 

@@ -4,15 +4,19 @@
 
 #include <gtest/gtest.h>
 
+#include "core/base/math.h"
+#include "core/camera/equidistant_camera.h"
+#include "core/camera/pinhole_camera.h"
+
 namespace ego::synth {
 namespace {
 
 TEST(CameraModelTest, FisheyeRoundTripsOverTheFieldOfView) {
   const SynthCamera camera = SynthCamera::Fisheye(640, 480, 110.0);
-  std::string why;
-  ASSERT_TRUE(camera.Check(&why)) << why;
+  const Status status = camera.Validate();
+  ASSERT_TRUE(status.ok()) << status.message();
   const double max_theta = camera.MaxTheta();
-  ASSERT_GT(max_theta, 75.0 * M_PI / 180.0);  // beyond the image diagonal
+  ASSERT_GT(max_theta, DegToRad(75.0));  // beyond the image diagonal
   int tested = 0;
   for (double theta = 0.0; theta <= 0.99 * max_theta; theta += 0.01) {
     for (double phi = -M_PI; phi < M_PI; phi += 0.1) {
@@ -34,7 +38,7 @@ TEST(CameraModelTest, FisheyeHasTheRequestedHorizontalFieldOfView) {
   Eigen::Vector3d left, right;
   ASSERT_TRUE(camera.Unproject(Eigen::Vector2d(-0.5, camera.cy), &left));
   ASSERT_TRUE(camera.Unproject(Eigen::Vector2d(639.5, camera.cy), &right));
-  const double fov = std::acos(left.dot(right)) * 180.0 / M_PI;
+  const double fov = RadToDeg(std::acos(left.dot(right)));
   EXPECT_NEAR(fov, 110.0, 0.5);
   // Distortion is real: a pinhole of the same focal length would see less.
   EXPECT_GT(std::abs(camera.k[0]) + std::abs(camera.k[1]), 0.0);
@@ -54,12 +58,48 @@ TEST(CameraModelTest, PinholeRoundTripsAndMatchesTheFormula) {
   EXPECT_FALSE(camera.Project(Eigen::Vector3d(0.0, 0.0, -1.0), &pixel));
 }
 
+// The generator's camera is the math of core's pinhole and equidistant
+// models: with the same parameters, projections and rays agree to rounding
+// (the last bits differ, which is why the renderer keeps its own camera: see
+// camera_model.h).
+TEST(CameraModelTest, AgreesWithCoreModelsOfTheSameParameters) {
+  for (const bool fisheye : {true, false}) {
+    const SynthCamera camera =
+        fisheye ? SynthCamera::Fisheye(640, 480, 110.0) : SynthCamera::Pinhole(640, 480, 110.0);
+    EquidistantCamera::Params params;
+    params << camera.fx, camera.fy, camera.cx, camera.cy, camera.k[0], camera.k[1], camera.k[2],
+        camera.k[3];
+    const EquidistantCamera core_fisheye(camera.width, camera.height, params);
+    const PinholeCamera core_pinhole(camera.width, camera.height, camera.fx, camera.fy, camera.cx,
+                                     camera.cy);
+    int tested = 0;
+    for (int y = 0; y < camera.height; y += 7) {
+      for (int x = 0; x < camera.width; x += 7) {
+        const Eigen::Vector2d pixel(x, y);
+        Eigen::Vector3d ray, core_ray;
+        ASSERT_TRUE(camera.Unproject(pixel, &ray));
+        ASSERT_TRUE(fisheye ? core_fisheye.Unproject(pixel, &core_ray)
+                            : core_pinhole.Unproject(pixel, &core_ray));
+        EXPECT_NEAR((ray - core_ray).norm(), 0.0, 1e-12) << x << ", " << y;
+        const Eigen::Vector3d point = 2.5 * ray;
+        Eigen::Vector2d projected, core_projected;
+        ASSERT_TRUE(camera.Project(point, &projected));
+        ASSERT_TRUE(fisheye ? core_fisheye.Project(point, &core_projected)
+                            : core_pinhole.Project(point, &core_projected));
+        EXPECT_NEAR((projected - core_projected).norm(), 0.0, 1e-9) << x << ", " << y;
+        ++tested;
+      }
+    }
+    EXPECT_GT(tested, 6000);
+  }
+}
+
 TEST(CameraModelTest, CheckRejectsFisheyeCornersBeyondTheModel) {
   SynthCamera camera = SynthCamera::Fisheye(640, 480, 110.0);
   camera.fx = camera.fy = 60.0;  // corners would need theta far beyond 100 degrees
-  std::string why;
-  EXPECT_FALSE(camera.Check(&why));
-  EXPECT_FALSE(why.empty());
+  const Status status = camera.Validate();
+  EXPECT_EQ(status.code(), StatusCode::kInvalidArgument);
+  EXPECT_FALSE(status.message().empty());
 }
 
 }  // namespace

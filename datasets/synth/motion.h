@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 
 #include "core/base/status.h"
-#include "datasets/synth/pose.h"
+#include "core/geometry/se3.h"
 #include "datasets/synth/scene.h"
 
 namespace ego::synth {
@@ -67,7 +67,8 @@ struct HeadMotionOptions {
   // cannot be told from standing by anything on the head.
   double standing_speed_m_s = 0.05;
 
-  bool Check(std::string* why) const;
+  // InvalidArgument naming the first option or range out of bounds.
+  Status Validate() const;
 };
 
 struct FrameLabel {
@@ -102,8 +103,8 @@ struct Glance {
 // OpenCV's (x right, y down, z forward).
 class HeadTrajectory {
  public:
-  RigidPose WorldFromCamAt(double time_s) const;
-  RigidPose WorldFromCam(int frame) const { return WorldFromCamAt(FrameTime(frame)); }
+  SE3d WorldFromCamAt(double time_s) const;
+  SE3d WorldFromCam(int frame) const { return WorldFromCamAt(FrameTime(frame)); }
   double FrameTime(int frame) const { return frame / fps_; }
 
   int num_frames() const { return num_frames_; }
@@ -121,9 +122,7 @@ class HeadTrajectory {
   double BodySpeedAt(double time_s) const;
 
  private:
-  friend StatusOr<HeadTrajectory> GenerateHeadMotion(const World& world,
-                                                     const std::vector<Episode>& plan,
-                                                     const HeadMotionOptions& options);
+  friend class HeadMotionBuilder;  // GenerateHeadMotion's steps (motion.cc)
   struct Sample {
     double s = 0.0, speed = 0.0, heading = 0.0;
     Eigen::Vector3d neck_in_world = Eigen::Vector3d::Zero();
@@ -131,8 +130,8 @@ class HeadTrajectory {
     int activity = 0;
   };
   Sample Interpolate(double time_s) const;
-  RigidPose FreeHeadPose(const Sample& sample) const;
-  RigidPose PoseWithFixations(const Sample& sample, double time_s) const;
+  SE3d FreeHeadPose(const Sample& sample) const;
+  SE3d PoseWithFixations(const Sample& sample, double time_s) const;
 
   double fps_ = 30.0;
   int num_frames_ = 0;
