@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/base/stats.h"
 #include "core/geometry/so3.h"
 
 namespace ego {
@@ -21,18 +22,9 @@ std::pair<int, int> WindowSteps(int i, int length, int n) {
   return {first, last};
 }
 
-double Percentile(std::vector<double> values, double percent) {
-  if (values.empty()) return 0.0;
-  const double position = std::clamp(percent, 0.0, 100.0) / 100.0 * (values.size() - 1);
-  const size_t k = static_cast<size_t>(std::floor(position));
-  std::nth_element(values.begin(), values.begin() + k, values.end());
-  const double low = values[k];
-  if (k + 1 >= values.size()) return low;
-  const double high = *std::min_element(values.begin() + k + 1, values.end());
-  return low + (position - k) * (high - low);
-}
-
-double Median(std::vector<double> values) { return Percentile(std::move(values), 50.0); }
+// The interpolated median (the mean of the two middle elements for an even
+// count), unlike core's upper-middle Median.
+double InterpolatedMedian(std::vector<double> values) { return Percentile(std::move(values), 0.5); }
 
 // The local frame of every pose: gravity from the mean camera down axis,
 // heading from the mean horizontal forward axis around the frame.
@@ -132,7 +124,7 @@ LocalSteps ComputeLocalSteps(const Trajectory& trajectory, const LocalFrames& fr
   for (int i = 1; i < n; ++i) {
     dts.push_back(trajectory.poses[i].timestamp_s - trajectory.poses[i - 1].timestamp_s);
   }
-  const double typical_dt = std::max(Median(dts), 1e-6);
+  const double typical_dt = std::max(InterpolatedMedian(dts), 1e-6);
   for (int i = 1; i < n; ++i) {
     const TrajectoryPose& previous = trajectory.poses[i - 1];
     const TrajectoryPose& current = trajectory.poses[i];
@@ -334,7 +326,8 @@ StatusOr<FeatureMatrix> ComputeEgomotionFeatures(const Trajectory& trajectory,
   }
   // The robust per-video scale, with its floor (see the header); with a zero
   // floor a trajectory that never moves keeps unit scale.
-  features.scale = std::max(Percentile(window_paths, options.scale_percentile), options.min_scale);
+  features.scale =
+      std::max(Percentile(window_paths, options.scale_percentile / 100.0), options.min_scale);
   if (!(features.scale > kEpsilon)) features.scale = 1.0;
 
   AppendTranslationNames("", &features.names);
@@ -411,7 +404,7 @@ StatusOr<FeatureMatrix> ComputeFlowFeatures(const DisplacementCurves& curves, in
   for (int f = 1; f < n; ++f) {
     std::vector<double> dy(blocks);
     for (int b = 0; b < blocks; ++b) dy[b] = curves.y[f][b] - curves.y[f - 1][b];
-    median_dy[f] = Median(dy) / width;
+    median_dy[f] = InterpolatedMedian(dy) / width;
   }
 
   FeatureMatrix features;
@@ -437,7 +430,7 @@ StatusOr<FeatureMatrix> ComputeFlowFeatures(const DisplacementCurves& curves, in
       magnitude += std::hypot(dx[b], dy[b]);
       expansion += radial[b].dot(Eigen::Vector2d(dx[b], dy[b]));
     }
-    const double mx = Median(dx), my = Median(dy);
+    const double mx = InterpolatedMedian(dx), my = InterpolatedMedian(dy);
     double spread_x = 0.0, spread_y = 0.0;
     for (int b = 0; b < blocks; ++b) {
       spread_x += std::abs(dx[b] - mx);

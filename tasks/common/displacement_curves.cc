@@ -6,17 +6,9 @@
 #include <cmath>
 #include <string>
 
+#include "core/base/stats.h"
+
 namespace ego {
-namespace {
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
-
-}  // namespace
 
 bool DisplacementCurveOptions::Check(std::string* why) const {
   if (grid_cols < 1 || grid_rows < 1) {

@@ -4,26 +4,12 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "core/base/stats.h"
+
 namespace ego {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
-
-double Percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double position = fraction * static_cast<double>(values.size() - 1);
-  const size_t low = static_cast<size_t>(std::floor(position));
-  const size_t high = std::min(low + 1, values.size() - 1);
-  return values[low] + (position - static_cast<double>(low)) * (values[high] - values[low]);
-}
-
-double Mean(const std::vector<double>& values) {
-  if (values.empty()) return 0.0;
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  return sum / static_cast<double>(values.size());
-}
 
 ShakinessStats Shakiness(const std::vector<SE3d>& world_from_cam,
                          const std::vector<int64_t>& frames) {

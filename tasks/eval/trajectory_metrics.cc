@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/base/stats.h"
 #include "core/geometry/umeyama.h"
 
 namespace ego {
@@ -18,13 +19,6 @@ double Rms(const std::vector<double>& values) {
   double sum = 0.0;
   for (double v : values) sum += v * v;
   return std::sqrt(sum / static_cast<double>(values.size()));
-}
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
 }
 
 // For each ground-truth pose, the index of the estimate nearest in time

@@ -3,27 +3,18 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+
+#include "core/base/stats.h"
+#include "core/base/timing.h"
 
 namespace ego {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNeutralCost = 0.5;  // Geometric cost of an edge touching a lost pose.
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
-  return values[mid];
-}
 
 // Pixel offset from the principal point of the direction `ray_in_cam`;
 // nullopt when it points sideways or backwards (no image position).
@@ -468,7 +459,7 @@ StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
       NodeSkipFor(input, options.endpoint_frames > 0 ? options.endpoint_frames : std::round(v));
 
   std::vector<int> nodes;
-  const auto cost_start = std::chrono::steady_clock::now();
+  const auto cost_start = SteadyClock::now();
   if (n == 1) {
     nodes = {0};
   } else if (options.method == FastForwardMethod::kUniform) {
@@ -498,7 +489,7 @@ StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
       }
     }
     s.cost_time_s = SecondsSince(cost_start);
-    const auto solve_start = std::chrono::steady_clock::now();
+    const auto solve_start = SteadyClock::now();
     // Every edge with mu added: the speed control (EgoSamplingOptions::speed_tolerance).
     EdgeCostTable offset_table = table;
     const auto with_offset = [&](double mu) -> const EdgeCostTable& {
@@ -594,7 +585,7 @@ StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
       }
     }
     s.cost_time_s = SecondsSince(cost_start);
-    const auto solve_start = std::chrono::steady_clock::now();
+    const auto solve_start = SteadyClock::now();
     const auto pair_cost = [&](int h, int i, int j) {
       const double da = FrameStep(input, i, j - i) - FrameStep(input, h, i - h);
       return o.acceleration_weight * std::min(da * da, o.acceleration_cap);
