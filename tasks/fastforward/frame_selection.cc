@@ -428,11 +428,10 @@ std::vector<int> ShortestPathFirstOrder(const EdgeCostTable& edges, int start_no
   return path;
 }
 
-StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
-                                            const FastForwardOptions& options,
-                                            FastForwardSummary* summary) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError(why);
+namespace {
+
+// The input's sizes and order, and its geometry where a method needs it.
+Status ValidateInput(const FastForwardInput& input, FastForwardMethod method) {
   const size_t n_frames = input.frame_indices.size();
   if (n_frames == 0) return InvalidArgumentError("no frames to select from");
   if (input.world_from_cam.size() != n_frames ||
@@ -445,154 +444,213 @@ StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
       return InvalidArgumentError("frame indices must increase");
     }
   }
-  if (options.method != FastForwardMethod::kUniform && !input.geometry.Check(&why)) {
+  std::string why;
+  if (method != FastForwardMethod::kUniform && !input.geometry.Check(&why)) {
     return InvalidArgumentError("image geometry: " + why);
   }
+  return Status();
+}
+
+// The EgoSampling edge costs (without the speed offset) and the geometry of
+// every edge, at [i * tau + s - 1] both.
+struct EgoSamplingGraph {
+  EdgeCostTable table;
+  std::vector<EdgeGeometry> geometry;
+};
+
+EgoSamplingGraph BuildEgoSamplingGraph(const FastForwardInput& input, const EgoSamplingOptions& o,
+                                       const EgoSamplingCosts& costs, double v, int tau,
+                                       FastForwardSummary* s) {
+  const int n = static_cast<int>(input.frame_indices.size());
+  EgoSamplingGraph graph{EdgeCostTable(n, tau),
+                         std::vector<EdgeGeometry>(static_cast<size_t>(n) * tau)};
+  const bool appearance = !input.histograms.empty() && o.appearance_weight > 0.0;
+  for (int i = 0; i < n; ++i) {
+    for (int step = 1; step <= std::min(tau, n - 1 - i); ++step) {
+      const EdgeGeometry g = costs.Geometry(i, i + step);
+      const double velocity = std::pow(std::log(FrameStep(input, i, step) / v), 2);
+      const double look = appearance
+                              ? HistogramDistance(input.histograms[static_cast<size_t>(i)],
+                                                  input.histograms[static_cast<size_t>(i + step)])
+                              : 0.0;
+      const double forward_weight = o.second_order ? o.forwardness_weight : o.shakiness_weight;
+      graph.table.at(i, step) = forward_weight * g.forwardness + o.rotation_weight * g.rotation +
+                                o.velocity_weight * velocity + o.appearance_weight * look;
+      graph.geometry[static_cast<size_t>(i) * tau + (step - 1)] = g;
+      ++s->edges;
+    }
+  }
+  return graph;
+}
+
+// The EgoSampling path: the first-order search for the speed offset, then
+// (second order) the pair DP from there, keeping the first-order path when
+// the second-order search ends farther off the speed-up.
+std::vector<int> SolveEgoSampling(const FastForwardInput& input, const EgoSamplingOptions& o,
+                                  const EgoSamplingCosts& costs, const EgoSamplingGraph& graph,
+                                  double v, int endpoint_nodes, FastForwardSummary* s) {
+  const EdgeCostTable& table = graph.table;
+  const int tau = table.max_skip;
+  // Every edge with mu added: the speed control (EgoSamplingOptions::speed_tolerance).
+  EdgeCostTable offset_table = table;
+  const auto with_offset = [&](double mu) -> const EdgeCostTable& {
+    for (size_t k = 0; k < table.cost.size(); ++k) offset_table.cost[k] = table.cost[k] + mu;
+    return offset_table;
+  };
+  const auto first_order = [&](double mu) {
+    return ShortestPathFirstOrder(with_offset(mu), endpoint_nodes, endpoint_nodes);
+  };
+  // The first-order search is cheap (O(N tau) a solve): it finds the offset
+  // of the first-order problem, from which the second order starts.
+  std::vector<int> nodes;
+  double mu = 0.0;
+  int solves = 0;
+  const double step = std::max(1.0, 0.05 * o.velocity_weight);
+  const bool control = o.speed_tolerance > 0.0;
+  if (!o.second_order || control) {
+    nodes = SolveHoldingSpeed(input, first_order, v, o.speed_tolerance, step, 30, &mu, &solves);
+  }
+  const auto pair_cost_of = [&](int h, int i, int j) {
+    return o.shakiness_weight *
+           costs.EpipoleChange(graph.geometry[static_cast<size_t>(h) * tau + (i - h - 1)],
+                               graph.geometry[static_cast<size_t>(i) * tau + (j - i - 1)]);
+  };
+  if (o.second_order) {
+    const auto second_order = [&](double m) {
+      return ShortestPathSecondOrder(with_offset(m), endpoint_nodes, endpoint_nodes, pair_cost_of);
+    };
+    // Each edge more brings a pair more: start from the first-order offset
+    // less the mean pair cost along the first-order path.
+    double pair_sum = 0.0;
+    for (size_t k = 2; control && k < nodes.size(); ++k) {
+      pair_sum += pair_cost_of(nodes[k - 2], nodes[k - 1], nodes[k]);
+    }
+    const double mean_pair =
+        control && nodes.size() > 2 ? pair_sum / static_cast<double>(nodes.size() - 2) : 0.0;
+    int second_solves = 0;
+    double second_mu = mu - mean_pair;
+    std::vector<int> second = SolveHoldingSpeed(
+        input, second_order, v, o.speed_tolerance, std::max(step, 0.5 * mean_pair),
+        o.max_second_order_solves, &second_mu, &second_solves);
+    solves += second_solves;
+    // The second-order speed-up jumps more with mu: when its search ends
+    // outside the tolerance and farther than the first order's, the
+    // first-order path (which sees all but D) is kept.
+    const double error_first = std::abs(PathSpeedup(input, nodes) - v);
+    const double error_second = std::abs(PathSpeedup(input, second) - v);
+    if (!control || error_second <= o.speed_tolerance * v || error_second <= error_first ||
+        nodes.empty()) {
+      nodes = std::move(second);
+      mu = second_mu;
+    }
+  }
+  s->speed_offset = mu;
+  s->solves = solves;
+  for (size_t k = 1; k < nodes.size(); ++k) {
+    s->total_cost += table.at(nodes[k - 1], nodes[k] - nodes[k - 1]);
+    if (o.second_order && k >= 2) {
+      s->total_cost += pair_cost_of(nodes[k - 2], nodes[k - 1], nodes[k]);
+    }
+  }
+  return nodes;
+}
+
+std::vector<int> SelectEgoSampling(const FastForwardInput& input, const EgoSamplingOptions& o,
+                                   double v, int endpoint_nodes, SteadyClock::time_point cost_start,
+                                   FastForwardSummary* s) {
+  const int tau = NodeSkipFor(input, std::ceil(o.max_skip_factor * v));
+  s->max_skip = tau;
+  const EgoSamplingCosts costs(input, o);
+  const EgoSamplingGraph graph = BuildEgoSamplingGraph(input, o, costs, v, tau, s);
+  s->cost_time_s = SecondsSince(cost_start);
+  const auto solve_start = SteadyClock::now();
+  std::vector<int> nodes = SolveEgoSampling(input, o, costs, graph, v, endpoint_nodes, s);
+  s->solve_time_s = SecondsSince(solve_start);
+  return nodes;
+}
+
+// Hyperlapse's C(i, j) of every edge: the image-centre motion (γ without
+// overlap) plus the capped velocity cost.
+EdgeCostTable HyperlapseEdgeCosts(const FastForwardInput& input, const HyperlapseOptions& o,
+                                  double v, int tau, FastForwardSummary* s) {
+  const int n = static_cast<int>(input.frame_indices.size());
+  EdgeCostTable table(n, tau);
+  const double half_diagonal = input.geometry.half_diagonal();
+  const double gamma =
+      o.no_overlap_cost > 0.0 ? o.no_overlap_cost : o.velocity_weight * o.velocity_cap;
+  const bool have_valid = !input.pose_valid.empty();
+  for (int i = 0; i < n; ++i) {
+    for (int step = 1; step <= std::min(tau, n - 1 - i); ++step) {
+      const int j = i + step;
+      double matching = 0.5 * half_diagonal;
+      if (have_valid && (!input.pose_valid[static_cast<size_t>(i)] ||
+                         !input.pose_valid[static_cast<size_t>(j)])) {
+        matching = 0.5 * half_diagonal;  // Unknown alignment: half the cap.
+      } else {
+        const SO3d j_from_i = input.world_from_cam[static_cast<size_t>(j)].rotation().inverse() *
+                              input.world_from_cam[static_cast<size_t>(i)].rotation();
+        const std::optional<Eigen::Vector2d> centre_of_i_in_j =
+            ImageOffset(j_from_i * Eigen::Vector3d::UnitZ(), input.geometry);
+        // γ: the centre leaves the image, the frames do not overlap.
+        const bool overlap = centre_of_i_in_j &&
+                             std::abs(centre_of_i_in_j->x()) < 0.5 * input.geometry.width &&
+                             std::abs(centre_of_i_in_j->y()) < 0.5 * input.geometry.height;
+        matching = overlap ? centre_of_i_in_j->norm() : gamma;
+      }
+      const double dv = FrameStep(input, i, step) - v;
+      table.at(i, step) = matching + o.velocity_weight * std::min(dv * dv, o.velocity_cap);
+      ++s->edges;
+    }
+  }
+  return table;
+}
+
+std::vector<int> SelectHyperlapse(const FastForwardInput& input, const HyperlapseOptions& o,
+                                  double v, int endpoint_nodes, SteadyClock::time_point cost_start,
+                                  FastForwardSummary* s) {
+  const int tau = NodeSkipFor(input, std::max<double>(o.window, std::ceil(2.0 * v)));
+  s->max_skip = tau;
+  const EdgeCostTable table = HyperlapseEdgeCosts(input, o, v, tau, s);
+  s->cost_time_s = SecondsSince(cost_start);
+  const auto solve_start = SteadyClock::now();
+  const auto pair_cost = [&](int h, int i, int j) {
+    const double da = FrameStep(input, i, j - i) - FrameStep(input, h, i - h);
+    return o.acceleration_weight * std::min(da * da, o.acceleration_cap);
+  };
+  std::vector<int> nodes =
+      ShortestPathSecondOrder(table, endpoint_nodes, endpoint_nodes, pair_cost, &s->total_cost);
+  s->solve_time_s = SecondsSince(solve_start);
+  return nodes;
+}
+
+}  // namespace
+
+StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
+                                            const FastForwardOptions& options,
+                                            FastForwardSummary* summary) {
+  std::string why;
+  if (!options.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(ValidateInput(input, options.method));
   FastForwardSummary local;
   FastForwardSummary& s = summary != nullptr ? *summary : local;
   s = FastForwardSummary();
   s.method = FastForwardMethodName(options.method);
-  s.frames = static_cast<int64_t>(n_frames);
-  const int n = static_cast<int>(n_frames);
+  s.frames = static_cast<int64_t>(input.frame_indices.size());
   const double v = options.speedup;
   const int endpoint_nodes =
       NodeSkipFor(input, options.endpoint_frames > 0 ? options.endpoint_frames : std::round(v));
 
   std::vector<int> nodes;
   const auto cost_start = SteadyClock::now();
-  if (n == 1) {
+  if (input.frame_indices.size() == 1) {
     nodes = {0};
   } else if (options.method == FastForwardMethod::kUniform) {
     nodes = SelectUniform(input, v);
     s.max_skip = static_cast<int>(std::ceil(v));
   } else if (options.method == FastForwardMethod::kEgoSampling) {
-    const EgoSamplingOptions& o = options.egosampling;
-    const int tau = NodeSkipFor(input, std::ceil(o.max_skip_factor * v));
-    s.max_skip = tau;
-    const EgoSamplingCosts costs(input, o);
-    EdgeCostTable table(n, tau);
-    std::vector<EdgeGeometry> geometry(static_cast<size_t>(n) * tau);
-    const bool appearance = !input.histograms.empty() && o.appearance_weight > 0.0;
-    for (int i = 0; i < n; ++i) {
-      for (int step = 1; step <= std::min(tau, n - 1 - i); ++step) {
-        const EdgeGeometry g = costs.Geometry(i, i + step);
-        const double velocity = std::pow(std::log(FrameStep(input, i, step) / v), 2);
-        const double look = appearance
-                                ? HistogramDistance(input.histograms[static_cast<size_t>(i)],
-                                                    input.histograms[static_cast<size_t>(i + step)])
-                                : 0.0;
-        const double forward_weight = o.second_order ? o.forwardness_weight : o.shakiness_weight;
-        table.at(i, step) = forward_weight * g.forwardness + o.rotation_weight * g.rotation +
-                            o.velocity_weight * velocity + o.appearance_weight * look;
-        geometry[static_cast<size_t>(i) * tau + (step - 1)] = g;
-        ++s.edges;
-      }
-    }
-    s.cost_time_s = SecondsSince(cost_start);
-    const auto solve_start = SteadyClock::now();
-    // Every edge with mu added: the speed control (EgoSamplingOptions::speed_tolerance).
-    EdgeCostTable offset_table = table;
-    const auto with_offset = [&](double mu) -> const EdgeCostTable& {
-      for (size_t k = 0; k < table.cost.size(); ++k) offset_table.cost[k] = table.cost[k] + mu;
-      return offset_table;
-    };
-    const auto first_order = [&](double mu) {
-      return ShortestPathFirstOrder(with_offset(mu), endpoint_nodes, endpoint_nodes);
-    };
-    // The first-order search is cheap (O(N tau) a solve): it finds the offset
-    // of the first-order problem, from which the second order starts.
-    double mu = 0.0;
-    int solves = 0;
-    const double step = std::max(1.0, 0.05 * o.velocity_weight);
-    const bool control = o.speed_tolerance > 0.0;
-    if (!o.second_order || control) {
-      nodes = SolveHoldingSpeed(input, first_order, v, o.speed_tolerance, step, 30, &mu, &solves);
-    }
-    const auto pair_cost_of = [&](int h, int i, int j) {
-      return o.shakiness_weight *
-             costs.EpipoleChange(geometry[static_cast<size_t>(h) * tau + (i - h - 1)],
-                                 geometry[static_cast<size_t>(i) * tau + (j - i - 1)]);
-    };
-    if (o.second_order) {
-      const auto second_order = [&](double m) {
-        return ShortestPathSecondOrder(with_offset(m), endpoint_nodes, endpoint_nodes,
-                                       pair_cost_of);
-      };
-      // Each edge more brings a pair more: start from the first-order offset
-      // less the mean pair cost along the first-order path.
-      double pair_sum = 0.0;
-      for (size_t k = 2; control && k < nodes.size(); ++k) {
-        pair_sum += pair_cost_of(nodes[k - 2], nodes[k - 1], nodes[k]);
-      }
-      const double mean_pair =
-          control && nodes.size() > 2 ? pair_sum / static_cast<double>(nodes.size() - 2) : 0.0;
-      int second_solves = 0;
-      double second_mu = mu - mean_pair;
-      std::vector<int> second = SolveHoldingSpeed(
-          input, second_order, v, o.speed_tolerance, std::max(step, 0.5 * mean_pair),
-          o.max_second_order_solves, &second_mu, &second_solves);
-      solves += second_solves;
-      // The second-order speed-up jumps more with mu: when its search ends
-      // outside the tolerance and farther than the first order's, the
-      // first-order path (which sees all but D) is kept.
-      const double error_first = std::abs(PathSpeedup(input, nodes) - v);
-      const double error_second = std::abs(PathSpeedup(input, second) - v);
-      if (!control || error_second <= o.speed_tolerance * v || error_second <= error_first ||
-          nodes.empty()) {
-        nodes = std::move(second);
-        mu = second_mu;
-      }
-    }
-    s.speed_offset = mu;
-    s.solves = solves;
-    for (size_t k = 1; k < nodes.size(); ++k) {
-      s.total_cost += table.at(nodes[k - 1], nodes[k] - nodes[k - 1]);
-      if (o.second_order && k >= 2) {
-        s.total_cost += pair_cost_of(nodes[k - 2], nodes[k - 1], nodes[k]);
-      }
-    }
-    s.solve_time_s = SecondsSince(solve_start);
+    nodes = SelectEgoSampling(input, options.egosampling, v, endpoint_nodes, cost_start, &s);
   } else {
-    const HyperlapseOptions& o = options.hyperlapse;
-    const int tau = NodeSkipFor(input, std::max<double>(o.window, std::ceil(2.0 * v)));
-    s.max_skip = tau;
-    EdgeCostTable table(n, tau);
-    const double half_diagonal = input.geometry.half_diagonal();
-    const double gamma =
-        o.no_overlap_cost > 0.0 ? o.no_overlap_cost : o.velocity_weight * o.velocity_cap;
-    const bool have_valid = !input.pose_valid.empty();
-    for (int i = 0; i < n; ++i) {
-      for (int step = 1; step <= std::min(tau, n - 1 - i); ++step) {
-        const int j = i + step;
-        double matching = 0.5 * half_diagonal;
-        if (have_valid && (!input.pose_valid[static_cast<size_t>(i)] ||
-                           !input.pose_valid[static_cast<size_t>(j)])) {
-          matching = 0.5 * half_diagonal;  // Unknown alignment: half the cap.
-        } else {
-          const SO3d j_from_i = input.world_from_cam[static_cast<size_t>(j)].rotation().inverse() *
-                                input.world_from_cam[static_cast<size_t>(i)].rotation();
-          const std::optional<Eigen::Vector2d> centre_of_i_in_j =
-              ImageOffset(j_from_i * Eigen::Vector3d::UnitZ(), input.geometry);
-          // γ: the centre leaves the image, the frames do not overlap.
-          const bool overlap = centre_of_i_in_j &&
-                               std::abs(centre_of_i_in_j->x()) < 0.5 * input.geometry.width &&
-                               std::abs(centre_of_i_in_j->y()) < 0.5 * input.geometry.height;
-          matching = overlap ? centre_of_i_in_j->norm() : gamma;
-        }
-        const double dv = FrameStep(input, i, step) - v;
-        table.at(i, step) = matching + o.velocity_weight * std::min(dv * dv, o.velocity_cap);
-        ++s.edges;
-      }
-    }
-    s.cost_time_s = SecondsSince(cost_start);
-    const auto solve_start = SteadyClock::now();
-    const auto pair_cost = [&](int h, int i, int j) {
-      const double da = FrameStep(input, i, j - i) - FrameStep(input, h, i - h);
-      return o.acceleration_weight * std::min(da * da, o.acceleration_cap);
-    };
-    nodes =
-        ShortestPathSecondOrder(table, endpoint_nodes, endpoint_nodes, pair_cost, &s.total_cost);
-    s.solve_time_s = SecondsSince(solve_start);
+    nodes = SelectHyperlapse(input, options.hyperlapse, v, endpoint_nodes, cost_start, &s);
   }
   if (options.method == FastForwardMethod::kUniform) s.cost_time_s = SecondsSince(cost_start);
   if (nodes.empty()) return InternalError("no path through the frame graph");
