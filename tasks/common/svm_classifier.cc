@@ -214,13 +214,12 @@ SvmClassifier::~SvmClassifier() = default;
 SvmClassifier::SvmClassifier(SvmClassifier&& other) noexcept = default;
 SvmClassifier& SvmClassifier::operator=(SvmClassifier&& other) noexcept = default;
 
-StatusOr<SvmClassifier> SvmClassifier::Train(const std::vector<std::vector<double>>& x,
-                                             const std::vector<int>& y,
-                                             const std::vector<int>& groups,
-                                             const SvmTrainOptions& options,
-                                             SvmTrainSummary* summary) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("svm: " + why);
+namespace {
+
+// The rows' shape and labels; returns the count of class 1, which must be
+// neither 0 nor all.
+StatusOr<int> ValidateTrainingData(const std::vector<std::vector<double>>& x,
+                                   const std::vector<int>& y, const std::vector<int>& groups) {
   const int n = static_cast<int>(x.size());
   if (n == 0) return InvalidArgumentError("svm: no training samples");
   if (static_cast<int>(y.size()) != n) return InvalidArgumentError("svm: one label a row needed");
@@ -241,117 +240,138 @@ StatusOr<SvmClassifier> SvmClassifier::Train(const std::vector<std::vector<doubl
   if (count1 == 0 || count1 == n) {
     return InvalidArgumentError("svm: the training data holds only one class");
   }
-  svm_set_print_string_function(&Silent);
+  return count1;
+}
 
-  // Standardisation.
-  std::vector<double> mean(d, 0.0), stddev(d, 0.0);
+// The per-feature mean and standard deviation of the rows (1 for a constant
+// feature, which then stays at 0).
+struct Standardisation {
+  std::vector<double> mean;
+  std::vector<double> stddev;
+};
+
+Standardisation ComputeStandardisation(const std::vector<std::vector<double>>& x) {
+  const int n = static_cast<int>(x.size());
+  const size_t d = x[0].size();
+  Standardisation z{std::vector<double>(d, 0.0), std::vector<double>(d, 0.0)};
   for (const auto& row : x) {
-    for (size_t k = 0; k < d; ++k) mean[k] += row[k];
+    for (size_t k = 0; k < d; ++k) z.mean[k] += row[k];
   }
-  for (double& m : mean) m /= n;
+  for (double& m : z.mean) m /= n;
   for (const auto& row : x) {
-    for (size_t k = 0; k < d; ++k) stddev[k] += (row[k] - mean[k]) * (row[k] - mean[k]);
+    for (size_t k = 0; k < d; ++k) z.stddev[k] += (row[k] - z.mean[k]) * (row[k] - z.mean[k]);
   }
-  for (double& s : stddev) {
+  for (double& s : z.stddev) {
     s = std::sqrt(s / n);
     if (!(s > 1e-12)) s = 1.0;  // A constant feature: leave it at 0.
   }
+  return z;
+}
+
+// The rows standardised and clipped to +-kClip, as libsvm nodes.
+std::vector<std::vector<svm_node>> StandardisedNodes(const std::vector<std::vector<double>>& x,
+                                                     const Standardisation& z) {
+  const size_t d = z.mean.size();
   std::vector<std::vector<double>> standardised(x);
   for (auto& row : standardised) {
     for (size_t k = 0; k < d; ++k)
-      row[k] = std::clamp((row[k] - mean[k]) / stddev[k], -kClip, kClip);
+      row[k] = std::clamp((row[k] - z.mean[k]) / z.stddev[k], -kClip, kClip);
   }
-  std::vector<std::vector<svm_node>> nodes = ToNodes(standardised);
-  std::vector<double> labels(y.begin(), y.end());
+  return ToNodes(standardised);
+}
 
-  std::vector<int> weight_labels;
-  std::vector<double> weights;
-  if (options.class_weights) {
-    weight_labels = {0, 1};
-    weights = {n / (2.0 * (n - count1)), n / (2.0 * count1)};
-  }
-
-  // Folds.
-  std::vector<int> fold(n);
-  int num_folds = options.folds;
+// The fold of every row: by group when there are two groups or more (at
+// most `folds` folds), else contiguous blocks of rows.
+struct FoldAssignment {
+  std::vector<int> fold;
+  int num_folds = 0;
   bool grouped = false;
+};
+
+FoldAssignment AssignFolds(int n, const std::vector<int>& groups, int folds) {
+  FoldAssignment a{std::vector<int>(n), folds, false};
   if (!groups.empty()) {
     std::map<int, int> rank;
     for (int g : groups) rank.emplace(g, 0);
     if (rank.size() >= 2) {
       int r = 0;
       for (auto& [group, value] : rank) value = r++;
-      num_folds = std::min<int>(options.folds, static_cast<int>(rank.size()));
-      for (int i = 0; i < n; ++i) fold[i] = rank[groups[i]] % num_folds;
-      grouped = true;
+      a.num_folds = std::min<int>(folds, static_cast<int>(rank.size()));
+      for (int i = 0; i < n; ++i) a.fold[i] = rank[groups[i]] % a.num_folds;
+      a.grouped = true;
     }
   }
-  if (!grouped) {
-    num_folds = std::min(num_folds, n);
-    for (int i = 0; i < n; ++i) fold[i] = static_cast<int>(static_cast<int64_t>(i) * num_folds / n);
-  }
-
-  SvmTrainSummary local;
-  local.samples = n;
-  local.samples_class1 = count1;
-  local.folds = num_folds;
-  local.grouped_folds = grouped;
-  bool have_best = false;
-  for (double c : options.c_grid) {
-    for (double gamma_factor : options.gamma_grid) {
-      const double gamma = gamma_factor / static_cast<double>(d);
-      int correct = 0;
-      int correct_class[2] = {0, 0};
-      int total_class[2] = {0, 0};
-      for (int f = 0; f < num_folds; ++f) {
-        std::vector<svm_node*> train_x;
-        std::vector<double> train_y;
-        for (int i = 0; i < n; ++i) {
-          if (fold[i] == f) continue;
-          train_x.push_back(nodes[i].data());
-          train_y.push_back(labels[i]);
-        }
-        const bool has0 = std::count(train_y.begin(), train_y.end(), 0.0) > 0;
-        const bool has1 = std::count(train_y.begin(), train_y.end(), 1.0) > 0;
-        svm_model* model = nullptr;
-        svm_problem problem{static_cast<int>(train_x.size()), train_y.data(), train_x.data()};
-        if (has0 && has1) {
-          svm_parameter parameter = MakeParameter(c, gamma, false, &weight_labels, &weights);
-          model = svm_train(&problem, &parameter);
-        }
-        for (int i = 0; i < n; ++i) {
-          if (fold[i] != f) continue;
-          // A fold whose training part lacks a class predicts the class it has.
-          const int predicted =
-              model != nullptr ? static_cast<int>(std::lround(svm_predict(model, nodes[i].data())))
-                               : (has1 ? 1 : 0);
-          const bool ok = predicted == y[i];
-          correct += ok;
-          correct_class[y[i]] += ok;
-          ++total_class[y[i]];
-        }
-        if (model != nullptr) svm_free_and_destroy_model(&model);
-      }
-      SvmGridPoint point;
-      point.c = c;
-      point.gamma = gamma;
-      point.accuracy = static_cast<double>(correct) / n;
-      point.balanced_accuracy = 0.5 * (static_cast<double>(correct_class[0]) / total_class[0] +
-                                       static_cast<double>(correct_class[1]) / total_class[1]);
-      local.grid.push_back(point);
-      if (!have_best || point.balanced_accuracy > local.best.balanced_accuracy + 1e-12) {
-        local.best = point;
-        have_best = true;
-      }
+  if (!a.grouped) {
+    a.num_folds = std::min(a.num_folds, n);
+    for (int i = 0; i < n; ++i) {
+      a.fold[i] = static_cast<int>(static_cast<int64_t>(i) * a.num_folds / n);
     }
   }
+  return a;
+}
 
-  // The final model on every row, with probabilities.
+// The training rows, their labels and libsvm's class weights.
+struct SvmProblemData {
+  std::vector<std::vector<svm_node>> nodes;
+  std::vector<double> labels;
+  std::vector<int> weight_labels;
+  std::vector<double> weights;
+};
+
+// The cross-validated accuracies of one (C, gamma).
+SvmGridPoint CrossValidate(SvmProblemData& data, const std::vector<int>& y,
+                           const FoldAssignment& folds, double c, double gamma) {
+  const int n = static_cast<int>(y.size());
+  int correct = 0;
+  int correct_class[2] = {0, 0};
+  int total_class[2] = {0, 0};
+  for (int f = 0; f < folds.num_folds; ++f) {
+    std::vector<svm_node*> train_x;
+    std::vector<double> train_y;
+    for (int i = 0; i < n; ++i) {
+      if (folds.fold[i] == f) continue;
+      train_x.push_back(data.nodes[i].data());
+      train_y.push_back(data.labels[i]);
+    }
+    const bool has0 = std::count(train_y.begin(), train_y.end(), 0.0) > 0;
+    const bool has1 = std::count(train_y.begin(), train_y.end(), 1.0) > 0;
+    svm_model* model = nullptr;
+    svm_problem problem{static_cast<int>(train_x.size()), train_y.data(), train_x.data()};
+    if (has0 && has1) {
+      svm_parameter parameter = MakeParameter(c, gamma, false, &data.weight_labels, &data.weights);
+      model = svm_train(&problem, &parameter);
+    }
+    for (int i = 0; i < n; ++i) {
+      if (folds.fold[i] != f) continue;
+      // A fold whose training part lacks a class predicts the class it has.
+      const int predicted =
+          model != nullptr ? static_cast<int>(std::lround(svm_predict(model, data.nodes[i].data())))
+                           : (has1 ? 1 : 0);
+      const bool ok = predicted == y[i];
+      correct += ok;
+      correct_class[y[i]] += ok;
+      ++total_class[y[i]];
+    }
+    if (model != nullptr) svm_free_and_destroy_model(&model);
+  }
+  SvmGridPoint point;
+  point.c = c;
+  point.gamma = gamma;
+  point.accuracy = static_cast<double>(correct) / n;
+  point.balanced_accuracy = 0.5 * (static_cast<double>(correct_class[0]) / total_class[0] +
+                                   static_cast<double>(correct_class[1]) / total_class[1]);
+  return point;
+}
+
+// The libsvm model text of the final model on every row at the best
+// (C, gamma), with probabilities when asked.
+StatusOr<std::string> TrainFinalModelText(SvmProblemData& data, const SvmGridPoint& best,
+                                          const SvmTrainOptions& options) {
   std::vector<svm_node*> all_x;
-  for (auto& row : nodes) all_x.push_back(row.data());
-  svm_problem problem{n, labels.data(), all_x.data()};
+  for (auto& row : data.nodes) all_x.push_back(row.data());
+  svm_problem problem{static_cast<int>(all_x.size()), data.labels.data(), all_x.data()};
   svm_parameter parameter =
-      MakeParameter(local.best.c, local.best.gamma, options.probability, &weight_labels, &weights);
+      MakeParameter(best.c, best.gamma, options.probability, &data.weight_labels, &data.weights);
   if (const char* error = svm_check_parameter(&problem, &parameter)) {
     return InvalidArgumentError(std::string("svm: ") + error);
   }
@@ -364,9 +384,55 @@ StatusOr<SvmClassifier> SvmClassifier::Train(const std::vector<std::vector<doubl
     return InternalError("svm: cannot write a temporary model file");
   }
   svm_free_and_destroy_model(&trained);
+  return ReadWholeFile(file.path());
+}
+
+}  // namespace
+
+StatusOr<SvmClassifier> SvmClassifier::Train(const std::vector<std::vector<double>>& x,
+                                             const std::vector<int>& y,
+                                             const std::vector<int>& groups,
+                                             const SvmTrainOptions& options,
+                                             SvmTrainSummary* summary) {
+  std::string why;
+  if (!options.Check(&why)) return InvalidArgumentError("svm: " + why);
+  EGO_ASSIGN_OR_RETURN(const int count1, ValidateTrainingData(x, y, groups));
+  const int n = static_cast<int>(x.size());
+  const size_t d = x[0].size();
+  svm_set_print_string_function(&Silent);
+
+  Standardisation z = ComputeStandardisation(x);
+  SvmProblemData data;
+  data.nodes = StandardisedNodes(x, z);
+  data.labels.assign(y.begin(), y.end());
+  if (options.class_weights) {
+    data.weight_labels = {0, 1};
+    data.weights = {n / (2.0 * (n - count1)), n / (2.0 * count1)};
+  }
+  const FoldAssignment folds = AssignFolds(n, groups, options.folds);
+
+  SvmTrainSummary local;
+  local.samples = n;
+  local.samples_class1 = count1;
+  local.folds = folds.num_folds;
+  local.grouped_folds = folds.grouped;
+  bool have_best = false;
+  for (double c : options.c_grid) {
+    for (double gamma_factor : options.gamma_grid) {
+      const double gamma = gamma_factor / static_cast<double>(d);
+      const SvmGridPoint point = CrossValidate(data, y, folds, c, gamma);
+      local.grid.push_back(point);
+      if (!have_best || point.balanced_accuracy > local.best.balanced_accuracy + 1e-12) {
+        local.best = point;
+        have_best = true;
+      }
+    }
+  }
+
+  EGO_ASSIGN_OR_RETURN(const std::string model_text,
+                       TrainFinalModelText(data, local.best, options));
   StatusOr<SvmClassifier> classifier =
-      FromParts(std::move(mean), std::move(stddev), ReadWholeFile(file.path()), local.best.c,
-                local.best.gamma);
+      FromParts(std::move(z.mean), std::move(z.stddev), model_text, local.best.c, local.best.gamma);
   if (!classifier.ok()) return classifier.status();
   local.support_vectors = classifier->model_->l;
   if (summary != nullptr) *summary = std::move(local);
