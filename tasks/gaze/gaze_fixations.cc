@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 namespace ego {
 namespace {
@@ -185,27 +186,54 @@ std::string GazeSummary::BriefReport() const {
   return line;
 }
 
-StatusOr<GazeResult> DetectFixations(const std::vector<GazeFrame>& frames,
-                                     const GazeOptions& options, const CameraModel* camera) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("gaze options: " + why);
-  for (size_t i = 1; i < frames.size(); ++i) {
-    if (!(frames[i].timestamp_s > frames[i - 1].timestamp_s)) {
-      return InvalidArgumentError("gaze: frame timestamps must increase");
+namespace {
+
+// The run tests of DetectFixations with its options and the walking speed.
+struct RunTester {
+  const std::vector<GazeFrame>& frames;
+  const GazeOptions& options;
+  double walking_speed;
+
+  RunTest OfFit(const RayFit& fit, double duration_s) const {
+    return TestRun(fit, duration_s, options.max_ray_angle_deg, options, walking_speed);
+  }
+  RunTest Of(int first, int last) const {
+    return OfFit(FitRays(frames, first, last), Duration(frames, first, last));
+  }
+};
+
+// The window of frames [first, last]: its longest agreeing run (two
+// pointers; agreement holds for the sub-runs of an agreeing run), and
+// whether that run is a candidate fixation.
+void FindLongestRun(const RunTester& tester, GazeWindow* window) {
+  const std::vector<GazeFrame>& frames = tester.frames;
+  int s = window->first;
+  for (int e = window->first; e <= window->last; ++e) {
+    if (!frames[e].valid) {
+      s = e + 1;
+      continue;
+    }
+    while (e > s && !tester.Of(s, e).agree) ++s;
+    if (e - s > window->run_last - window->run_first) {
+      window->run_first = s;
+      window->run_last = e;
     }
   }
-  GazeResult result;
-  GazeSummary& summary = result.summary;
-  summary.frames = static_cast<int>(frames.size());
-  for (const GazeFrame& f : frames) summary.valid_frames += f.valid ? 1 : 0;
-  if (frames.size() < 2) return result;
-  const double walking_speed = WalkingSpeed(frames, options.walking_speed_percentile);
-  summary.walking_speed = walking_speed;
-  const double max_angle = options.max_ray_angle_deg;
-  const int n = static_cast<int>(frames.size());
+  if (window->run_last > window->run_first) {
+    window->run = FitRays(frames, window->run_first, window->run_last);
+    const double duration = Duration(frames, window->run_first, window->run_last);
+    const RunTest test = tester.OfFit(window->run, duration);
+    window->fixation = (test.converging || test.stare) && duration >= tester.options.min_duration_s;
+    window->kind = test.converging ? FixationKind::kConverging : FixationKind::kStare;
+  }
+}
 
-  // Windows: the longest agreeing run of each (two pointers; agreement
-  // holds for the sub-runs of an agreeing run).
+// Every window of options.window_s, options.window_step_s apart, into
+// result->windows; returns the candidate ones.
+std::vector<GazeWindow> ScanWindows(const RunTester& tester, GazeResult* result) {
+  const std::vector<GazeFrame>& frames = tester.frames;
+  const GazeOptions& options = tester.options;
+  const int n = static_cast<int>(frames.size());
   std::vector<GazeWindow> candidates;
   const double t_begin = frames.front().timestamp_s;
   const double t_end = frames.back().timestamp_s;
@@ -222,39 +250,21 @@ StatusOr<GazeResult> DetectFixations(const std::vector<GazeFrame>& frames,
     window.first = first;
     window.last = last;
     window.all = FitRays(frames, first, last);
-    int s = first;
-    for (int e = first; e <= last; ++e) {
-      if (!frames[e].valid) {
-        s = e + 1;
-        continue;
-      }
-      while (e > s && !TestRun(FitRays(frames, s, e), Duration(frames, s, e), max_angle, options,
-                               walking_speed)
-                           .agree) {
-        ++s;
-      }
-      if (e - s > window.run_last - window.run_first) {
-        window.run_first = s;
-        window.run_last = e;
-      }
-    }
-    if (window.run_last > window.run_first) {
-      window.run = FitRays(frames, window.run_first, window.run_last);
-      const double duration = Duration(frames, window.run_first, window.run_last);
-      const RunTest test = TestRun(window.run, duration, max_angle, options, walking_speed);
-      window.fixation = (test.converging || test.stare) && duration >= options.min_duration_s;
-      window.kind = test.converging ? FixationKind::kConverging : FixationKind::kStare;
-    }
-    ++summary.windows;
+    FindLongestRun(tester, &window);
+    ++result->summary.windows;
     if (window.fixation) {
-      ++summary.candidate_windows;
+      ++result->summary.candidate_windows;
       candidates.push_back(window);
     }
-    result.windows.push_back(std::move(window));
+    result->windows.push_back(std::move(window));
   }
+  return candidates;
+}
 
-  // Merge candidates that overlap (or touch) and agree as one run; a
-  // candidate that overlaps without agreeing starts after the current one.
+// Merges candidates that overlap (or touch) and agree as one run; a
+// candidate that overlaps without agreeing starts after the current one.
+std::vector<std::pair<int, int>> MergeCandidates(const RunTester& tester,
+                                                 std::vector<GazeWindow> candidates) {
   std::sort(candidates.begin(), candidates.end(), [](const GazeWindow& a, const GazeWindow& b) {
     return a.run_first < b.run_first || (a.run_first == b.run_first && a.run_last > b.run_last);
   });
@@ -264,9 +274,7 @@ StatusOr<GazeResult> DetectFixations(const std::vector<GazeFrame>& frames,
       std::pair<int, int>& current = intervals.back();
       if (c.run_last <= current.second) continue;
       const int union_last = c.run_last;
-      const RunTest test =
-          TestRun(FitRays(frames, current.first, union_last),
-                  Duration(frames, current.first, union_last), max_angle, options, walking_speed);
+      const RunTest test = tester.Of(current.first, union_last);
       if (test.converging || test.stare) {
         current.second = union_last;
         continue;
@@ -277,61 +285,102 @@ StatusOr<GazeResult> DetectFixations(const std::vector<GazeFrame>& frames,
     }
     intervals.emplace_back(c.run_first, c.run_last);
   }
+  return intervals;
+}
 
-  for (const auto& [run_first, run_last] : intervals) {
-    GazeFixation fixation;
-    fixation.first = run_first;
-    fixation.last = run_last;
-    fixation.start_s = frames[run_first].timestamp_s;
-    fixation.end_s = frames[run_last].timestamp_s;
-    const double duration = fixation.end_s - fixation.start_s;
-    if (duration < options.min_duration_s) {
-      ++summary.rejected_short;
-      continue;
+// The fixated point of a fixation of known kind and fit, its frames, and
+// with a camera the point's pixel in each.
+void PlaceFixation(const std::vector<GazeFrame>& frames, double walking_speed,
+                   const CameraModel* camera, GazeFixation* fixation) {
+  // A stare fixes a direction, not a point: it is put on the mean ray at
+  // the distance walked in 7 s (about 10 m), and projected as a direction.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  int valid = 0;
+  for (int i = fixation->first; i <= fixation->last; ++i) {
+    if (!frames[i].valid) continue;
+    centre += frames[i].world_from_cam.translation();
+    ++valid;
+  }
+  centre /= std::max(valid, 1);
+  const double stare_depth = walking_speed > 0.0 ? 7.0 * walking_speed : 1.0;
+  fixation->point_in_world =
+      fixation->kind == FixationKind::kConverging
+          ? fixation->fit.point_in_world
+          : Eigen::Vector3d(centre + stare_depth * fixation->fit.mean_direction);
+  for (int i = fixation->first; i <= fixation->last; ++i) {
+    if (!frames[i].valid) continue;
+    fixation->frames.push_back(frames[i].index);
+    if (camera == nullptr) continue;
+    const SE3d cam_from_world = frames[i].world_from_cam.inverse();
+    const Eigen::Vector3d point_in_cam =
+        fixation->kind == FixationKind::kConverging
+            ? Eigen::Vector3d(cam_from_world * fixation->point_in_world)
+            : Eigen::Vector3d(cam_from_world.rotation() * fixation->fit.mean_direction);
+    Eigen::Vector2d pixel;
+    if (!camera->Project(point_in_cam, &pixel)) {
+      pixel.setConstant(std::numeric_limits<double>::quiet_NaN());
     }
-    fixation.fit = FitRays(frames, run_first, run_last);
-    const RunTest test = TestRun(fixation.fit, duration, max_angle, options, walking_speed);
-    if (!test.converging && !test.stare) {  // A trimmed piece of a conflicting candidate.
-      ++summary.rejected_short;
-      continue;
+    fixation->pixels.push_back(pixel);
+  }
+}
+
+// The fixation of the merged run [run_first, run_last], or nullopt (counted
+// in the summary) when it is too short, fails the tests or has no head
+// rotation around it.
+std::optional<GazeFixation> MakeFixation(const RunTester& tester, int run_first, int run_last,
+                                         const CameraModel* camera, GazeSummary* summary) {
+  const std::vector<GazeFrame>& frames = tester.frames;
+  const GazeOptions& options = tester.options;
+  GazeFixation fixation;
+  fixation.first = run_first;
+  fixation.last = run_last;
+  fixation.start_s = frames[run_first].timestamp_s;
+  fixation.end_s = frames[run_last].timestamp_s;
+  const double duration = fixation.end_s - fixation.start_s;
+  if (duration < options.min_duration_s) {
+    ++summary->rejected_short;
+    return std::nullopt;
+  }
+  fixation.fit = FitRays(frames, run_first, run_last);
+  const RunTest test = tester.OfFit(fixation.fit, duration);
+  if (!test.converging && !test.stare) {  // A trimmed piece of a conflicting candidate.
+    ++summary->rejected_short;
+    return std::nullopt;
+  }
+  fixation.kind = test.converging ? FixationKind::kConverging : FixationKind::kStare;
+  if (ContextRotationDeg(frames, run_first, run_last, fixation.fit.mean_direction,
+                         options.context_s) < options.min_context_rotation_deg) {
+    ++summary->rejected_no_context;
+    return std::nullopt;
+  }
+  PlaceFixation(frames, tester.walking_speed, camera, &fixation);
+  return fixation;
+}
+
+}  // namespace
+
+StatusOr<GazeResult> DetectFixations(const std::vector<GazeFrame>& frames,
+                                     const GazeOptions& options, const CameraModel* camera) {
+  std::string why;
+  if (!options.Check(&why)) return InvalidArgumentError("gaze options: " + why);
+  for (size_t i = 1; i < frames.size(); ++i) {
+    if (!(frames[i].timestamp_s > frames[i - 1].timestamp_s)) {
+      return InvalidArgumentError("gaze: frame timestamps must increase");
     }
-    fixation.kind = test.converging ? FixationKind::kConverging : FixationKind::kStare;
-    if (ContextRotationDeg(frames, run_first, run_last, fixation.fit.mean_direction,
-                           options.context_s) < options.min_context_rotation_deg) {
-      ++summary.rejected_no_context;
-      continue;
-    }
-    // A stare fixes a direction, not a point: it is put on the mean ray at
-    // the distance walked in 7 s (about 10 m), and projected as a direction.
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    int valid = 0;
-    for (int i = run_first; i <= run_last; ++i) {
-      if (!frames[i].valid) continue;
-      centre += frames[i].world_from_cam.translation();
-      ++valid;
-    }
-    centre /= std::max(valid, 1);
-    const double stare_depth = walking_speed > 0.0 ? 7.0 * walking_speed : 1.0;
-    fixation.point_in_world =
-        fixation.kind == FixationKind::kConverging
-            ? fixation.fit.point_in_world
-            : Eigen::Vector3d(centre + stare_depth * fixation.fit.mean_direction);
-    for (int i = run_first; i <= run_last; ++i) {
-      if (!frames[i].valid) continue;
-      fixation.frames.push_back(frames[i].index);
-      if (camera == nullptr) continue;
-      const SE3d cam_from_world = frames[i].world_from_cam.inverse();
-      const Eigen::Vector3d point_in_cam =
-          fixation.kind == FixationKind::kConverging
-              ? Eigen::Vector3d(cam_from_world * fixation.point_in_world)
-              : Eigen::Vector3d(cam_from_world.rotation() * fixation.fit.mean_direction);
-      Eigen::Vector2d pixel;
-      if (!camera->Project(point_in_cam, &pixel)) {
-        pixel.setConstant(std::numeric_limits<double>::quiet_NaN());
-      }
-      fixation.pixels.push_back(pixel);
-    }
-    result.fixations.push_back(std::move(fixation));
+  }
+  GazeResult result;
+  GazeSummary& summary = result.summary;
+  summary.frames = static_cast<int>(frames.size());
+  for (const GazeFrame& f : frames) summary.valid_frames += f.valid ? 1 : 0;
+  if (frames.size() < 2) return result;
+  const double walking_speed = WalkingSpeed(frames, options.walking_speed_percentile);
+  summary.walking_speed = walking_speed;
+  const RunTester tester{frames, options, walking_speed};
+  std::vector<GazeWindow> candidates = ScanWindows(tester, &result);
+  for (const auto& [run_first, run_last] : MergeCandidates(tester, std::move(candidates))) {
+    std::optional<GazeFixation> fixation =
+        MakeFixation(tester, run_first, run_last, camera, &summary);
+    if (fixation) result.fixations.push_back(std::move(*fixation));
   }
   return result;
 }
