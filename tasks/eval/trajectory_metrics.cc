@@ -142,6 +142,136 @@ std::string TrajectoryEvalResult::BriefReport() const {
   return out.str();
 }
 
+namespace {
+
+// The ground-truth poses with an estimate, and that estimate.
+struct MatchedPoses {
+  std::vector<SE3d> gt;
+  std::vector<SE3d> est;
+  std::vector<Eigen::Vector3d> gt_positions;
+  std::vector<Eigen::Vector3d> est_positions;
+};
+
+// The runs of more than `max_missing` ground-truth frames without an estimate.
+int CountGaps(const std::vector<int>& match, int max_missing) {
+  int gaps = 0;
+  int run = 0;
+  for (size_t i = 0; i <= match.size(); ++i) {
+    if (i < match.size() && match[i] < 0) {
+      ++run;
+      continue;
+    }
+    if (run > max_missing) ++gaps;
+    run = 0;
+  }
+  return gaps;
+}
+
+// Aligns the estimate (positions by Umeyama, else by rotation; orientations
+// on their own) and fills the absolute errors of `result`. Returns the
+// aligned rotations of the estimate.
+std::vector<SO3d> AlignAndMeasure(const MatchedPoses& m, const TrajectoryEvalOptions& options,
+                                  TrajectoryEvalResult* result) {
+  StatusOr<Sim3d> alignment = AlignUmeyama(m.est_positions, m.gt_positions, options.align_scale);
+  result->gt_from_est = alignment.ok() ? *alignment : AlignByRotation(m.gt, m.est);
+  const Sim3d& gt_from_est = result->gt_from_est;
+
+  // Orientations are aligned on their own (the rotation nearest to the mean
+  // of R_gt R_est^T): with little translation the position alignment says
+  // nothing about the rotation, and a rotation error should not depend on it.
+  const SO3d gt_from_est_rotation = AlignByRotation(m.gt, m.est).rotation();
+  std::vector<SO3d> aligned_rotations;
+  for (size_t k = 0; k < m.gt.size(); ++k) {
+    const Eigen::Vector3d aligned = gt_from_est * m.est_positions[k];
+    const SO3d rotation = gt_from_est_rotation * m.est[k].rotation();
+    result->aligned_positions.push_back(aligned);
+    result->gt_positions.push_back(m.gt_positions[k]);
+    result->position_errors_m.push_back((aligned - m.gt_positions[k]).norm());
+    result->rotation_errors_deg.push_back(AngularDistance(m.gt[k].rotation(), rotation) *
+                                          kRadToDeg);
+    aligned_rotations.push_back(rotation);
+  }
+  result->ate_rmse_m = Rms(result->position_errors_m);
+  result->ate_max_m =
+      *std::max_element(result->position_errors_m.begin(), result->position_errors_m.end());
+  result->ate_percent =
+      result->path_length_m > 0.0 ? 100.0 * result->ate_rmse_m / result->path_length_m : 0.0;
+  result->rotation_rmse_deg = Rms(result->rotation_errors_deg);
+  result->rotation_max_deg =
+      *std::max_element(result->rotation_errors_deg.begin(), result->rotation_errors_deg.end());
+  return aligned_rotations;
+}
+
+// Resets: a frame-to-frame step of the aligned estimate that the truth does
+// not make (a jump beyond the threshold, or a turn beyond the angle).
+int CountResets(const MatchedPoses& m, const std::vector<Eigen::Vector3d>& aligned_positions,
+                const std::vector<SO3d>& aligned_rotations, const TrajectoryEvalOptions& options) {
+  std::vector<double> gt_steps;
+  for (size_t k = 1; k < m.gt.size(); ++k) {
+    gt_steps.push_back((m.gt_positions[k] - m.gt_positions[k - 1]).norm());
+  }
+  const double median_step = Median(gt_steps);
+  const double jump_threshold =
+      std::max(options.reset_jump_factor * median_step, options.min_reset_jump_m);
+  int resets = 0;
+  for (size_t k = 1; k < m.gt.size(); ++k) {
+    const Eigen::Vector3d true_step = m.gt_positions[k] - m.gt_positions[k - 1];
+    const Eigen::Vector3d est_step = aligned_positions[k] - aligned_positions[k - 1];
+    const SO3d true_turn = m.gt[k - 1].rotation().inverse() * m.gt[k].rotation();
+    const SO3d est_turn = aligned_rotations[k - 1].inverse() * aligned_rotations[k];
+    const bool jumped = (est_step - true_step).norm() > jump_threshold;
+    const bool spun = AngularDistance(true_turn, est_turn) * kRadToDeg > options.reset_rotation_deg;
+    if (jumped || spun) ++resets;
+  }
+  return resets;
+}
+
+// The relative pose errors over `window` seconds: pairs (k, l) about the
+// window apart, the rotation error of a pair the angle of E_k^-1 E_l (E the
+// world-frame error; `fast_errors` with the slow part taken out).
+RelativePoseError WindowRpe(const MatchedPoses& m, const std::vector<double>& timestamps_s,
+                            const std::vector<SO3d>& fast_errors, double scale, double window) {
+  RelativePoseError rpe;
+  rpe.window_s = window;
+  std::vector<double> translation_errors;
+  std::vector<double> rotation_errors;
+  double fast_rotation_sum = 0.0;
+  double distance_sum = 0.0;
+  size_t l = 0;
+  for (size_t k = 0; k < m.gt.size(); ++k) {
+    const double target = timestamps_s[k] + window;
+    l = std::max(l, k + 1);
+    while (l < m.gt.size() && timestamps_s[l] < target) ++l;
+    if (l >= m.gt.size()) break;
+    // Skip pairs whose span is far from the window (a gap in between).
+    if (timestamps_s[l] - timestamps_s[k] > 1.5 * window) continue;
+    const SE3d gt_rel = m.gt[k].inverse() * m.gt[l];
+    const SE3d est_rel = m.est[k].inverse() * m.est[l];
+    translation_errors.push_back((gt_rel.translation() - scale * est_rel.translation()).norm());
+    rotation_errors.push_back(AngularDistance(gt_rel.rotation(), est_rel.rotation()) * kRadToDeg);
+    fast_rotation_sum += AngularDistance(fast_errors[k], fast_errors[l]) * kRadToDeg;
+    double distance = 0.0;
+    for (size_t q = k + 1; q <= l; ++q)
+      distance += (m.gt_positions[q] - m.gt_positions[q - 1]).norm();
+    distance_sum += distance;
+  }
+  rpe.pairs = static_cast<int>(translation_errors.size());
+  if (rpe.pairs > 0) {
+    rpe.translation_rmse_m = Rms(translation_errors);
+    const double mean_distance = distance_sum / rpe.pairs;
+    rpe.translation_percent =
+        mean_distance > 0.0 ? 100.0 * rpe.translation_rmse_m / mean_distance : 0.0;
+    rpe.rotation_rmse_deg = Rms(rotation_errors);
+    double mean_rotation = 0.0;
+    for (double e : rotation_errors) mean_rotation += e;
+    rpe.rotation_deg_per_s = mean_rotation / rpe.pairs / window;
+    rpe.fast_rotation_deg_per_s = fast_rotation_sum / rpe.pairs / window;
+  }
+  return rpe;
+}
+
+}  // namespace
+
 StatusOr<TrajectoryEvalResult> EvaluateTrajectory(const std::vector<TimedPose>& ground_truth,
                                                   const std::vector<TimedPose>& estimate,
                                                   const TrajectoryEvalOptions& options) {
@@ -152,136 +282,41 @@ StatusOr<TrajectoryEvalResult> EvaluateTrajectory(const std::vector<TimedPose>& 
   result.estimated_frames = static_cast<int>(estimate.size());
 
   const std::vector<int> match = Associate(ground_truth, estimate, options.max_time_difference_s);
-  std::vector<SE3d> gt;
-  std::vector<SE3d> est;
-  std::vector<int> gt_index;
+  MatchedPoses m;
   for (size_t i = 0; i < match.size(); ++i) {
     if (match[i] < 0) continue;
-    gt.push_back(ground_truth[i].world_from_cam);
-    est.push_back(estimate[static_cast<size_t>(match[i])].world_from_cam);
-    gt_index.push_back(static_cast<int>(i));
+    m.gt.push_back(ground_truth[i].world_from_cam);
+    m.est.push_back(estimate[static_cast<size_t>(match[i])].world_from_cam);
     result.timestamps_s.push_back(ground_truth[i].timestamp_s);
   }
-  result.matched_frames = static_cast<int>(gt.size());
-  if (gt.size() < 3) {
-    return DataLossError("only " + std::to_string(gt.size()) +
+  result.matched_frames = static_cast<int>(m.gt.size());
+  if (m.gt.size() < 3) {
+    return DataLossError("only " + std::to_string(m.gt.size()) +
                          " poses match in time (need 3); are the timestamps in the same clock?");
   }
   result.completeness =
       static_cast<double>(result.matched_frames) / static_cast<double>(result.ground_truth_frames);
+  result.gaps = CountGaps(match, options.max_missing_frames);
 
-  // Gaps: runs of ground-truth frames without an estimate.
-  int run = 0;
-  for (size_t i = 0; i <= match.size(); ++i) {
-    if (i < match.size() && match[i] < 0) {
-      ++run;
-      continue;
-    }
-    if (run > options.max_missing_frames) ++result.gaps;
-    run = 0;
+  for (size_t k = 0; k < m.gt.size(); ++k) {
+    m.gt_positions.push_back(m.gt[k].translation());
+    m.est_positions.push_back(m.est[k].translation());
+    if (k > 0) result.path_length_m += (m.gt_positions[k] - m.gt_positions[k - 1]).norm();
   }
-
-  std::vector<Eigen::Vector3d> gt_positions;
-  std::vector<Eigen::Vector3d> est_positions;
-  for (size_t k = 0; k < gt.size(); ++k) {
-    gt_positions.push_back(gt[k].translation());
-    est_positions.push_back(est[k].translation());
-    if (k > 0) result.path_length_m += (gt_positions[k] - gt_positions[k - 1]).norm();
-  }
-  StatusOr<Sim3d> alignment = AlignUmeyama(est_positions, gt_positions, options.align_scale);
-  result.gt_from_est = alignment.ok() ? *alignment : AlignByRotation(gt, est);
-  const Sim3d& gt_from_est = result.gt_from_est;
-
-  // Orientations are aligned on their own (the rotation nearest to the mean
-  // of R_gt R_est^T): with little translation the position alignment says
-  // nothing about the rotation, and a rotation error should not depend on it.
-  const SO3d gt_from_est_rotation = AlignByRotation(gt, est).rotation();
-  std::vector<SO3d> aligned_rotations;
-  for (size_t k = 0; k < gt.size(); ++k) {
-    const Eigen::Vector3d aligned = gt_from_est * est_positions[k];
-    const SO3d rotation = gt_from_est_rotation * est[k].rotation();
-    result.aligned_positions.push_back(aligned);
-    result.gt_positions.push_back(gt_positions[k]);
-    result.position_errors_m.push_back((aligned - gt_positions[k]).norm());
-    result.rotation_errors_deg.push_back(AngularDistance(gt[k].rotation(), rotation) * kRadToDeg);
-    aligned_rotations.push_back(rotation);
-  }
-  result.ate_rmse_m = Rms(result.position_errors_m);
-  result.ate_max_m =
-      *std::max_element(result.position_errors_m.begin(), result.position_errors_m.end());
-  result.ate_percent =
-      result.path_length_m > 0.0 ? 100.0 * result.ate_rmse_m / result.path_length_m : 0.0;
-  result.rotation_rmse_deg = Rms(result.rotation_errors_deg);
-  result.rotation_max_deg =
-      *std::max_element(result.rotation_errors_deg.begin(), result.rotation_errors_deg.end());
-
-  // Resets: a frame-to-frame step of the estimate that the truth does not make.
-  std::vector<double> gt_steps;
-  for (size_t k = 1; k < gt.size(); ++k) {
-    gt_steps.push_back((gt_positions[k] - gt_positions[k - 1]).norm());
-  }
-  const double median_step = Median(gt_steps);
-  const double jump_threshold =
-      std::max(options.reset_jump_factor * median_step, options.min_reset_jump_m);
-  for (size_t k = 1; k < gt.size(); ++k) {
-    const Eigen::Vector3d true_step = gt_positions[k] - gt_positions[k - 1];
-    const Eigen::Vector3d est_step = result.aligned_positions[k] - result.aligned_positions[k - 1];
-    const SO3d true_turn = gt[k - 1].rotation().inverse() * gt[k].rotation();
-    const SO3d est_turn = aligned_rotations[k - 1].inverse() * aligned_rotations[k];
-    const bool jumped = (est_step - true_step).norm() > jump_threshold;
-    const bool spun = AngularDistance(true_turn, est_turn) * kRadToDeg > options.reset_rotation_deg;
-    if (jumped || spun) ++result.resets;
-  }
+  const std::vector<SO3d> aligned_rotations = AlignAndMeasure(m, options, &result);
+  result.resets = CountResets(m, result.aligned_positions, aligned_rotations, options);
   result.breaks = result.gaps + result.resets;
   result.slow_error_s = options.slow_error_s;
 
-  // Relative pose errors over time windows. Over a pair (k, l) the rotation
-  // error is the angle of E_k^-1 E_l, E the world-frame error.
-  const double scale = gt_from_est.scale();
   std::vector<SO3d> world_errors;
-  for (size_t k = 0; k < gt.size(); ++k) {
-    world_errors.push_back(aligned_rotations[k] * gt[k].rotation().inverse());
+  for (size_t k = 0; k < m.gt.size(); ++k) {
+    world_errors.push_back(aligned_rotations[k] * m.gt[k].rotation().inverse());
   }
   const std::vector<SO3d> fast_errors =
       WithoutSlowError(world_errors, result.timestamps_s, options.slow_error_s);
+  const double scale = result.gt_from_est.scale();
   for (double window : options.rpe_windows_s) {
-    RelativePoseError rpe;
-    rpe.window_s = window;
-    std::vector<double> translation_errors;
-    std::vector<double> rotation_errors;
-    double fast_rotation_sum = 0.0;
-    double distance_sum = 0.0;
-    size_t l = 0;
-    for (size_t k = 0; k < gt.size(); ++k) {
-      const double target = result.timestamps_s[k] + window;
-      l = std::max(l, k + 1);
-      while (l < gt.size() && result.timestamps_s[l] < target) ++l;
-      if (l >= gt.size()) break;
-      // Skip pairs whose span is far from the window (a gap in between).
-      if (result.timestamps_s[l] - result.timestamps_s[k] > 1.5 * window) continue;
-      const SE3d gt_rel = gt[k].inverse() * gt[l];
-      const SE3d est_rel = est[k].inverse() * est[l];
-      translation_errors.push_back((gt_rel.translation() - scale * est_rel.translation()).norm());
-      rotation_errors.push_back(AngularDistance(gt_rel.rotation(), est_rel.rotation()) * kRadToDeg);
-      fast_rotation_sum += AngularDistance(fast_errors[k], fast_errors[l]) * kRadToDeg;
-      double distance = 0.0;
-      for (size_t m = k + 1; m <= l; ++m)
-        distance += (gt_positions[m] - gt_positions[m - 1]).norm();
-      distance_sum += distance;
-    }
-    rpe.pairs = static_cast<int>(translation_errors.size());
-    if (rpe.pairs > 0) {
-      rpe.translation_rmse_m = Rms(translation_errors);
-      const double mean_distance = distance_sum / rpe.pairs;
-      rpe.translation_percent =
-          mean_distance > 0.0 ? 100.0 * rpe.translation_rmse_m / mean_distance : 0.0;
-      rpe.rotation_rmse_deg = Rms(rotation_errors);
-      double mean_rotation = 0.0;
-      for (double e : rotation_errors) mean_rotation += e;
-      rpe.rotation_deg_per_s = mean_rotation / rpe.pairs / window;
-      rpe.fast_rotation_deg_per_s = fast_rotation_sum / rpe.pairs / window;
-    }
-    result.rpe.push_back(rpe);
+    result.rpe.push_back(WindowRpe(m, result.timestamps_s, fast_errors, scale, window));
   }
   return result;
 }
