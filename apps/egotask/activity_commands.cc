@@ -377,9 +377,8 @@ int RunTrain(int argc, char** argv) {
   if (data.size() % 2 != 0) {
     return Fail(kCommand, InvalidArgumentError("--data takes pairs: INPUT LABELS"));
   }
-  std::string why;
-  if (!feature_options.Check(&why)) return Fail(kCommand, InvalidArgumentError(why));
-  if (!train_options.Check(&why)) return Fail(kCommand, InvalidArgumentError(why));
+  if (Status valid = feature_options.Validate(); !valid.ok()) return Fail(kCommand, valid);
+  if (Status valid = train_options.Validate(); !valid.ok()) return Fail(kCommand, valid);
 
   StopSignalScope stop_signals;
   std::vector<LabelledFeatures> videos;

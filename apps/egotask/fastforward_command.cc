@@ -153,7 +153,7 @@ int RunFastForward(int argc, char** argv) {
   options.egosampling.second_order = !first_order;
   if (!(options.speedup > 1.0)) return usage("--speedup must be more than 1");
   std::string why;
-  if (!options.Check(&why)) return usage(why);
+  if (Status valid = options.Validate(); !valid.ok()) return usage(valid.message());
   if (output.empty() && frames_path.empty()) return usage("give -o VIDEO and/or --frames FILE");
   int out_width = 0;
   int out_height = 0;
@@ -166,7 +166,7 @@ int RunFastForward(int argc, char** argv) {
   if (stabilize) {
     stabilizer_options.output_width = out_width;
     stabilizer_options.output_height = out_height;
-    if (!stabilizer_options.Check(&why)) return usage(why);
+    if (Status valid = stabilizer_options.Validate(); !valid.ok()) return usage(valid.message());
   }
   run_options.progress = !no_progress;
   const bool show_progress = !no_progress && GetLogLevel() <= LogLevel::kInfo;

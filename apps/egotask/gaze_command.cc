@@ -159,9 +159,8 @@ int RunGaze(int argc, char** argv) {
   run_options.progress = !no_progress;
   flow_options.min_duration_s = options.min_duration_s;
 
-  std::string why;
-  if (!options.Check(&why)) return Fail(kCommand, InvalidArgumentError(why));
-  if (!flow_options.Check(&why)) return Fail(kCommand, InvalidArgumentError(why));
+  if (Status valid = options.Validate(); !valid.ok()) return Fail(kCommand, valid);
+  if (Status valid = flow_options.Validate(); !valid.ok()) return Fail(kCommand, valid);
   if (input.empty() && trajectory_path.empty()) {
     return Fail(kCommand, InvalidArgumentError("give a VIDEO or --trajectory FILE"));
   }

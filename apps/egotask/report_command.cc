@@ -121,10 +121,10 @@ int Report(ReportArgs args) {
   if (!stairs_model.ok()) return Fail(command, stairs_model.status());
   FastForwardOptions fastforward_options;
   fastforward_options.speedup = args.speedup;
-  std::string why;
-  if (!(args.speedup > 1.0) || !fastforward_options.Check(&why)) {
+  const Status valid = args.speedup > 1.0 ? fastforward_options.Validate() : Status::Ok();
+  if (!(args.speedup > 1.0) || !valid.ok()) {
     return Fail(command, InvalidArgumentError("--speedup must be more than 1" +
-                                              (why.empty() ? "" : ": " + why)));
+                                              (valid.ok() ? "" : ": " + valid.message())));
   }
 
   const auto stopped = [&]() { return Fail(command, CancelledError("interrupted")); };

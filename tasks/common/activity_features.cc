@@ -261,28 +261,19 @@ bool ParseFeatureKind(const std::string& name, FeatureKind* kind) {
   return true;
 }
 
-bool ActivityFeatureOptions::Check(std::string* why) const {
-  if (window_frames < 2) {
-    *why = "window_frames must be at least 2";
-    return false;
-  }
+Status ActivityFeatureOptions::Validate() const {
+  if (window_frames < 2) return InvalidArgumentError("window_frames must be at least 2");
   if (context_frames != 0 && context_frames < window_frames) {
-    *why = "context_frames must be 0 or at least window_frames";
-    return false;
+    return InvalidArgumentError("context_frames must be 0 or at least window_frames");
   }
   if (heading_half_window < 0) {
-    *why = "heading_half_window must not be negative";
-    return false;
+    return InvalidArgumentError("heading_half_window must not be negative");
   }
-  if (!(min_scale >= 0.0)) {
-    *why = "min_scale must not be negative";
-    return false;
-  }
+  if (!(min_scale >= 0.0)) return InvalidArgumentError("min_scale must not be negative");
   if (!(scale_percentile > 0.0 && scale_percentile <= 100.0)) {
-    *why = "scale_percentile must be in (0, 100]";
-    return false;
+    return InvalidArgumentError("scale_percentile must be in (0, 100]");
   }
-  return true;
+  return Status::Ok();
 }
 
 StatusOr<LocalTranslationCurves> ComputeLocalTranslationCurves(
@@ -306,8 +297,9 @@ StatusOr<LocalTranslationCurves> ComputeLocalTranslationCurves(
 
 StatusOr<FeatureMatrix> ComputeEgomotionFeatures(const Trajectory& trajectory,
                                                  const ActivityFeatureOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("activity features: " + why);
+  if (const Status valid = options.Validate(); !valid.ok()) {
+    return InvalidArgumentError("activity features: " + valid.message());
+  }
   const int n = static_cast<int>(trajectory.poses.size());
   if (n < 2)
     return InvalidArgumentError("activity features: the trajectory has fewer than 2 poses");
@@ -382,8 +374,9 @@ StatusOr<FeatureMatrix> ComputeEgomotionFeatures(const Trajectory& trajectory,
 
 StatusOr<FeatureMatrix> ComputeFlowFeatures(const DisplacementCurves& curves, int width, int height,
                                             const ActivityFeatureOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("flow features: " + why);
+  if (const Status valid = options.Validate(); !valid.ok()) {
+    return InvalidArgumentError("flow features: " + valid.message());
+  }
   const int n = curves.num_frames();
   const int blocks = curves.num_blocks();
   if (n < 2) return InvalidArgumentError("flow features: fewer than 2 frames");

@@ -76,7 +76,7 @@ struct ActivityFeatureOptions {
   // mean camera axis alone is tilted by the mean head pitch, which leaks
   // walking into the vertical (a climb angle of ~0.1 rad on flat ground).
   bool level_gravity = true;
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // One row of features a frame, in frame order.

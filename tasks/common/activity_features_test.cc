@@ -133,10 +133,11 @@ TEST(TemporalSmoothing, ViterbiRemovesShortFlipsButKeepsLongSegments) {
   for (int i = 0; i < 150; ++i) EXPECT_EQ(labels[i], 1) << i;
   for (int i = 150; i < 300; ++i) EXPECT_EQ(labels[i], 0) << i;
   EXPECT_TRUE(SmoothTwoStateViterbi({}, {}).empty());
-  std::string why;
   TwoStateSmoothingOptions bad;
   bad.switch_probability = 0.0;
-  EXPECT_FALSE(bad.Check(&why));
+  const Status invalid = bad.Validate();
+  EXPECT_EQ(invalid.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(invalid.message().find("switch_probability"), std::string::npos) << invalid.message();
 }
 
 TEST(ActivityFeatures, EdgeWindowsSeeWhereAFlightBegins) {
@@ -191,9 +192,10 @@ TEST(TemporalSmoothing, BoundariesMoveToWhereTheCurveBends) {
   std::vector<double> straight(300);
   for (int i = 0; i < 300; ++i) straight[i] = 0.05 * i;
   EXPECT_EQ(RefineBoundariesAtBends(labels, straight, options), labels);
-  std::string why;
   options.fit_frames = 1;
-  EXPECT_FALSE(options.Check(&why));
+  const Status invalid = options.Validate();
+  EXPECT_FALSE(invalid.ok());
+  EXPECT_NE(invalid.message().find("fit_frames"), std::string::npos) << invalid.message();
 }
 
 }  // namespace

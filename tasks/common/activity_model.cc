@@ -53,12 +53,11 @@ int CurrentFeatureVersion(FeatureKind kind) {
   return kind == FeatureKind::kEgomotion ? kEgomotionFeatureVersion : kFlowFeatureVersion;
 }
 
-bool ActivityTrainOptions::Check(std::string* why) const {
-  if (sample_stride < 1) {
-    *why = "sample_stride must be at least 1";
-    return false;
-  }
-  return svm.Check(why) && smoothing.Check(why) && refinement.Check(why);
+Status ActivityTrainOptions::Validate() const {
+  if (sample_stride < 1) return InvalidArgumentError("sample_stride must be at least 1");
+  EGO_RETURN_IF_ERROR(svm.Validate());
+  EGO_RETURN_IF_ERROR(smoothing.Validate());
+  return refinement.Validate();
 }
 
 StatusOr<ActivityModel> TrainActivityModel(ActivityTask task, FeatureKind kind,
@@ -66,8 +65,9 @@ StatusOr<ActivityModel> TrainActivityModel(ActivityTask task, FeatureKind kind,
                                            const std::vector<LabelledFeatures>& videos,
                                            const ActivityTrainOptions& options,
                                            SvmTrainSummary* summary) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("train: " + why);
+  if (const Status valid = options.Validate(); !valid.ok()) {
+    return InvalidArgumentError("train: " + valid.message());
+  }
   if (videos.empty()) return InvalidArgumentError("train: no labelled videos");
   std::vector<std::vector<double>> x, x_moving;
   std::vector<int> y, groups, y_moving, groups_moving;
@@ -204,8 +204,9 @@ StatusOr<ActivityModel> ActivityModelFromJson(const json& document, const std::s
     EGO_RETURN_IF_ERROR(ReadField(o, "rotation_features", source, &f.rotation_features));
     EGO_RETURN_IF_ERROR(ReadField(o, "edge_windows", source, &f.edge_windows));
     EGO_RETURN_IF_ERROR(ReadField(o, "level_gravity", source, &f.level_gravity));
-    std::string why;
-    if (!f.Check(&why)) return Bad(source, "feature_options: " + why);
+    if (const Status valid = f.Validate(); !valid.ok()) {
+      return Bad(source, "feature_options: " + valid.message());
+    }
   }
   if (!document.contains("feature_names") || !document["feature_names"].is_array()) {
     return Bad(source, "field 'feature_names': expected an array of strings");
@@ -224,10 +225,9 @@ StatusOr<ActivityModel> ActivityModelFromJson(const json& document, const std::s
     EGO_RETURN_IF_ERROR(
         ReadField(s, "boundary_search_frames", source, &model.refinement.search_frames));
     EGO_RETURN_IF_ERROR(ReadField(s, "boundary_fit_frames", source, &model.refinement.fit_frames));
-    std::string why;
-    if (!model.smoothing.Check(&why) || !model.refinement.Check(&why)) {
-      return Bad(source, "smoothing: " + why);
-    }
+    Status valid = model.smoothing.Validate();
+    if (valid.ok()) valid = model.refinement.Validate();
+    if (!valid.ok()) return Bad(source, "smoothing: " + valid.message());
   }
   if (document.contains("training")) model.training = document["training"];
   if (!document.contains("svm")) return Bad(source, "no field 'svm'");

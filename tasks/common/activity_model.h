@@ -61,7 +61,7 @@ struct ActivityTrainOptions {
   // Stairs: also train the motion gate (ActivityModel::motion_svm) from
   // LabelledFeatures::moving.
   bool motion_gate = false;
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // Trains the SVM on the frames of all videos, cross-validating by video.

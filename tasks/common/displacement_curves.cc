@@ -10,16 +10,14 @@
 
 namespace ego {
 
-bool DisplacementCurveOptions::Check(std::string* why) const {
+Status DisplacementCurveOptions::Validate() const {
   if (grid_cols < 1 || grid_rows < 1) {
-    *why = "the block grid needs at least one block";
-    return false;
+    return InvalidArgumentError("the block grid needs at least one block");
   }
-  if (window_px < 5 || pyramid_levels < 1 || !(max_step_fraction > 0.0)) {
-    *why = "Lucas-Kanade window must be at least 5 px, with at least one pyramid level";
-    return false;
-  }
-  return true;
+  if (window_px < 5) return InvalidArgumentError("window_px must be at least 5");
+  if (pyramid_levels < 1) return InvalidArgumentError("pyramid_levels must be at least 1");
+  if (!(max_step_fraction > 0.0)) return InvalidArgumentError("max_step_fraction must be positive");
+  return Status::Ok();
 }
 
 DisplacementCurveBuilder::DisplacementCurveBuilder(const DisplacementCurveOptions& options)
@@ -29,8 +27,7 @@ DisplacementCurveBuilder::DisplacementCurveBuilder(const DisplacementCurveOption
 }
 
 Status DisplacementCurveBuilder::Add(const cv::Mat& gray, double timestamp_s) {
-  std::string why;
-  if (!options_.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(options_.Validate());
   if (gray.empty() || gray.type() != CV_8UC1) {
     return InvalidArgumentError("displacement curves need 8-bit gray frames");
   }

@@ -23,7 +23,7 @@ struct DisplacementCurveOptions {
   // A block whose flow fails (or moves more than this fraction of the image
   // width in one frame) takes the median displacement of the other blocks.
   double max_step_fraction = 0.25;
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // x[f][b], y[f][b]: the accumulated displacement [px] of block b at frame f

@@ -43,5 +43,17 @@ TEST(DisplacementCurvesTest, RefusesFramesOfAnotherSize) {
   EXPECT_EQ(builder.Add(cv::Mat(240, 320, CV_32FC1), 0.1).code(), StatusCode::kInvalidArgument);
 }
 
+TEST(DisplacementCurveOptions, ValidateNamesTheFieldAtFault) {
+  EXPECT_TRUE(DisplacementCurveOptions().Validate().ok());
+  DisplacementCurveOptions options;
+  options.max_step_fraction = 0.0;
+  const Status invalid = options.Validate();
+  EXPECT_EQ(invalid.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(invalid.message().find("max_step_fraction"), std::string::npos) << invalid.message();
+  options = DisplacementCurveOptions();
+  options.pyramid_levels = 0;
+  EXPECT_NE(options.Validate().message().find("pyramid_levels"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ego

@@ -171,28 +171,18 @@ std::string ReadWholeFile(const std::string& path) {
 
 }  // namespace
 
-bool SvmTrainOptions::Check(std::string* why) const {
+Status SvmTrainOptions::Validate() const {
   if (c_grid.empty() || gamma_grid.empty()) {
-    *why = "the C and gamma grids must not be empty";
-    return false;
+    return InvalidArgumentError("the C and gamma grids must not be empty");
   }
   for (double c : c_grid) {
-    if (!(c > 0.0)) {
-      *why = "every C must be > 0";
-      return false;
-    }
+    if (!(c > 0.0)) return InvalidArgumentError("every C must be > 0");
   }
   for (double g : gamma_grid) {
-    if (!(g > 0.0)) {
-      *why = "every gamma must be > 0";
-      return false;
-    }
+    if (!(g > 0.0)) return InvalidArgumentError("every gamma must be > 0");
   }
-  if (folds < 2) {
-    *why = "folds must be at least 2";
-    return false;
-  }
-  return true;
+  if (folds < 2) return InvalidArgumentError("folds must be at least 2");
+  return Status::Ok();
 }
 
 std::string SvmTrainSummary::BriefReport() const {
@@ -394,8 +384,9 @@ StatusOr<SvmClassifier> SvmClassifier::Train(const std::vector<std::vector<doubl
                                              const std::vector<int>& groups,
                                              const SvmTrainOptions& options,
                                              SvmTrainSummary* summary) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("svm: " + why);
+  if (const Status valid = options.Validate(); !valid.ok()) {
+    return InvalidArgumentError("svm: " + valid.message());
+  }
   EGO_ASSIGN_OR_RETURN(const int count1, ValidateTrainingData(x, y, groups));
   const int n = static_cast<int>(x.size());
   const size_t d = x[0].size();

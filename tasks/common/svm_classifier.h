@@ -28,7 +28,7 @@ struct SvmTrainOptions {
   bool class_weights = true;  // Weight each class by n / (2 n_class).
   bool probability = true;    // Platt scaling in the final model.
   unsigned seed = 1;          // For libsvm's internal shuffles (probability CV).
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 struct SvmGridPoint {

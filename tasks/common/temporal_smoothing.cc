@@ -9,28 +9,20 @@
 
 namespace ego {
 
-bool TwoStateSmoothingOptions::Check(std::string* why) const {
+Status TwoStateSmoothingOptions::Validate() const {
   if (!(switch_probability > 0.0 && switch_probability < 0.5)) {
-    *why = "switch_probability must be in (0, 0.5)";
-    return false;
+    return InvalidArgumentError("switch_probability must be in (0, 0.5)");
   }
   if (!(probability_floor > 0.0 && probability_floor < 0.5)) {
-    *why = "probability_floor must be in (0, 0.5)";
-    return false;
+    return InvalidArgumentError("probability_floor must be in (0, 0.5)");
   }
-  return true;
+  return Status::Ok();
 }
 
-bool BoundaryRefinementOptions::Check(std::string* why) const {
-  if (search_frames < 0) {
-    *why = "boundary search_frames must not be negative";
-    return false;
-  }
-  if (fit_frames < 2) {
-    *why = "boundary fit_frames must be at least 2";
-    return false;
-  }
-  return true;
+Status BoundaryRefinementOptions::Validate() const {
+  if (search_frames < 0) return InvalidArgumentError("boundary search_frames must not be negative");
+  if (fit_frames < 2) return InvalidArgumentError("boundary fit_frames must be at least 2");
+  return Status::Ok();
 }
 
 namespace {

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/base/status.h"
+
 namespace ego {
 
 struct TwoStateSmoothingOptions {
@@ -17,7 +19,7 @@ struct TwoStateSmoothingOptions {
   double switch_probability = 0.002;
   // Posteriors are clamped to [floor, 1 - floor] before taking logs.
   double probability_floor = 1e-3;
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // The label (0 or 1) of each frame, from P(class 1) of each frame.
@@ -36,7 +38,7 @@ std::vector<int> SmoothTwoStateViterbi(const std::vector<double>& probability_cl
 struct BoundaryRefinementOptions {
   int search_frames = 0;  // Frames either side searched; 0: no refinement.
   int fit_frames = 30;    // Frames either side fitted.
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // `abscissa` (one a frame, non-decreasing) is what the curve is a function

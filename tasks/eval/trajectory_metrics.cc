@@ -106,26 +106,22 @@ std::vector<SO3d> WithoutSlowError(const std::vector<SO3d>& errors,
 
 }  // namespace
 
-bool TrajectoryEvalOptions::Check(std::string* why) const {
+Status TrajectoryEvalOptions::Validate() const {
   if (!(max_time_difference_s > 0.0)) {
-    *why = "max_time_difference_s must be positive";
-    return false;
+    return InvalidArgumentError("max_time_difference_s must be positive");
   }
   for (double w : rpe_windows_s) {
-    if (!(w > 0.0)) {
-      *why = "RPE windows must be positive";
-      return false;
-    }
+    if (!(w > 0.0)) return InvalidArgumentError("RPE windows must be positive");
   }
-  if (max_missing_frames < 0 || !(reset_jump_factor > 0.0) || !(reset_rotation_deg > 0.0)) {
-    *why = "break thresholds must be positive";
-    return false;
+  if (max_missing_frames < 0) return InvalidArgumentError("max_missing_frames must be >= 0");
+  if (!(reset_jump_factor > 0.0)) return InvalidArgumentError("reset_jump_factor must be positive");
+  if (!(reset_rotation_deg > 0.0)) {
+    return InvalidArgumentError("reset_rotation_deg must be positive");
   }
   if (!(slow_error_s > 0.0)) {
-    *why = "the slow error's time scale must be positive";
-    return false;
+    return InvalidArgumentError("the slow error's time scale must be positive");
   }
-  return true;
+  return Status::Ok();
 }
 
 std::string TrajectoryEvalResult::BriefReport() const {
@@ -275,8 +271,7 @@ RelativePoseError WindowRpe(const MatchedPoses& m, const std::vector<double>& ti
 StatusOr<TrajectoryEvalResult> EvaluateTrajectory(const std::vector<TimedPose>& ground_truth,
                                                   const std::vector<TimedPose>& estimate,
                                                   const TrajectoryEvalOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(options.Validate());
   TrajectoryEvalResult result;
   result.ground_truth_frames = static_cast<int>(ground_truth.size());
   result.estimated_frames = static_cast<int>(estimate.size());

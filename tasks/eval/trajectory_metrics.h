@@ -36,7 +36,7 @@ struct TrajectoryEvalOptions {
   // RelativePoseError::fast_rotation_deg_per_s.
   double slow_error_s = 1.0;
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 struct RelativePoseError {

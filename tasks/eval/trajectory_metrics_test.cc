@@ -172,5 +172,21 @@ TEST(TrajectoryMetricsTest, UnrelatedClocksAreAClearError) {
   EXPECT_NE(result.status().message().find("match in time"), std::string::npos);
 }
 
+TEST(TrajectoryEvalOptions, ValidateNamesTheFieldAtFault) {
+  EXPECT_TRUE(TrajectoryEvalOptions().Validate().ok());
+  TrajectoryEvalOptions options;
+  options.reset_rotation_deg = 0.0;
+  Status invalid = options.Validate();
+  EXPECT_EQ(invalid.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(invalid.message().find("reset_rotation_deg"), std::string::npos) << invalid.message();
+  options = TrajectoryEvalOptions();
+  options.max_missing_frames = -1;
+  invalid = options.Validate();
+  EXPECT_NE(invalid.message().find("max_missing_frames"), std::string::npos) << invalid.message();
+  options = TrajectoryEvalOptions();
+  options.max_missing_frames = 0;  // Every missing frame a gap: allowed.
+  EXPECT_TRUE(options.Validate().ok());
+}
+
 }  // namespace
 }  // namespace ego

@@ -324,47 +324,55 @@ double ImageGeometry::half_diagonal() const {
   return 0.5 * std::hypot(static_cast<double>(width), static_cast<double>(height));
 }
 
-bool ImageGeometry::Check(std::string* why) const {
-  if (width <= 0 || height <= 0) {
-    if (why != nullptr) *why = "the image size must be positive";
-    return false;
-  }
+Status ImageGeometry::Validate() const {
+  if (width <= 0 || height <= 0) return InvalidArgumentError("the image size must be positive");
   if (!(fx > 0.0) || !(fy > 0.0) || !std::isfinite(fx) || !std::isfinite(fy)) {
-    if (why != nullptr) *why = "the focal lengths must be positive";
-    return false;
+    return InvalidArgumentError("the focal lengths must be positive");
   }
-  return true;
+  return Status::Ok();
 }
 
-bool FastForwardOptions::Check(std::string* why) const {
-  const auto fail = [why](const std::string& message) {
-    if (why != nullptr) *why = message;
-    return false;
-  };
+namespace {
+
+// `value` is finite and >= 0, or the error names `field`.
+Status ValidateWeight(double value, const char* field) {
+  if (!(value >= 0.0) || !std::isfinite(value)) {
+    return InvalidArgumentError(std::string(field) + " must be finite and >= 0");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status FastForwardOptions::Validate() const {
+  const auto fail = [](const std::string& message) { return InvalidArgumentError(message); };
   if (!(speedup >= 1.0) || !std::isfinite(speedup)) return fail("the speed-up must be at least 1");
   if (endpoint_frames < 0) return fail("endpoint_frames must be >= 0");
   const EgoSamplingOptions& e = egosampling;
-  for (double w :
-       {e.shakiness_weight, e.velocity_weight, e.appearance_weight, e.forwardness_weight,
-        hyperlapse.velocity_weight, hyperlapse.acceleration_weight, hyperlapse.velocity_cap,
-        hyperlapse.acceleration_cap, hyperlapse.no_overlap_cost}) {
-    if (!(w >= 0.0) || !std::isfinite(w)) return fail("weights and caps must be finite and >= 0");
-  }
+  const HyperlapseOptions& h = hyperlapse;
+  const std::pair<double, const char*> weights[] = {
+      {e.shakiness_weight, "egosampling.shakiness_weight"},
+      {e.velocity_weight, "egosampling.velocity_weight"},
+      {e.appearance_weight, "egosampling.appearance_weight"},
+      {e.forwardness_weight, "egosampling.forwardness_weight"},
+      {h.velocity_weight, "hyperlapse.velocity_weight"},
+      {h.acceleration_weight, "hyperlapse.acceleration_weight"},
+      {h.velocity_cap, "hyperlapse.velocity_cap"},
+      {h.acceleration_cap, "hyperlapse.acceleration_cap"},
+      {h.no_overlap_cost, "hyperlapse.no_overlap_cost"}};
+  for (const auto& [value, field] : weights) EGO_RETURN_IF_ERROR(ValidateWeight(value, field));
   if (!(e.max_skip_factor >= 1.0) || e.max_skip_factor * speedup > 60000.0) {
     return fail("max_skip_factor must be at least 1 (and tau below 60000 frames)");
   }
   if (!(e.min_translation_fraction >= 0.0)) return fail("min_translation_fraction must be >= 0");
-  if (!(e.rotation_weight >= 0.0) || !std::isfinite(e.rotation_weight)) {
-    return fail("weights and caps must be finite and >= 0");
-  }
+  EGO_RETURN_IF_ERROR(ValidateWeight(e.rotation_weight, "egosampling.rotation_weight"));
   if (!(e.speed_tolerance >= 0.0) || !(e.speed_tolerance < 1.0)) {
     return fail("the speed tolerance must be in [0, 1)");
   }
   if (e.max_second_order_solves < 1) return fail("max_second_order_solves must be at least 1");
-  if (hyperlapse.window < 2 || hyperlapse.window > 60000) {
+  if (h.window < 2 || h.window > 60000)
     return fail("the hyperlapse window must be 2 to 60000 frames");
-  }
-  return true;
+  return Status::Ok();
 }
 
 std::string FastForwardSummary::BriefReport() const {
@@ -444,11 +452,12 @@ Status ValidateInput(const FastForwardInput& input, FastForwardMethod method) {
       return InvalidArgumentError("frame indices must increase");
     }
   }
-  std::string why;
-  if (method != FastForwardMethod::kUniform && !input.geometry.Check(&why)) {
-    return InvalidArgumentError("image geometry: " + why);
+  if (method != FastForwardMethod::kUniform) {
+    if (const Status valid = input.geometry.Validate(); !valid.ok()) {
+      return InvalidArgumentError("image geometry: " + valid.message());
+    }
   }
-  return Status();
+  return Status::Ok();
 }
 
 // The EgoSampling edge costs (without the speed offset) and the geometry of
@@ -628,8 +637,7 @@ std::vector<int> SelectHyperlapse(const FastForwardInput& input, const Hyperlaps
 StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
                                             const FastForwardOptions& options,
                                             FastForwardSummary* summary) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(options.Validate());
   EGO_RETURN_IF_ERROR(ValidateInput(input, options.method));
   FastForwardSummary local;
   FastForwardSummary& s = summary != nullptr ? *summary : local;

@@ -100,7 +100,7 @@ struct ImageGeometry {
   double fy = 0.0;
 
   double half_diagonal() const;
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // What the selection sees of a video: one entry a frame that has a pose.
@@ -156,7 +156,7 @@ struct FastForwardOptions {
   EgoSamplingOptions egosampling;
   HyperlapseOptions hyperlapse;
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 struct FastForwardSummary {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "tasks/eval/task_metrics.h"
@@ -289,6 +290,33 @@ TEST(ColorHistogramTest, DistanceIsZeroForEqualAndOneForDisjointImages) {
   half(cv::Rect(0, 0, 40, 20)).setTo(cv::Scalar(250, 250, 250));
   EXPECT_NEAR(HistogramDistance(ComputeColorHistogram(dark), ComputeColorHistogram(half)), 0.5,
               1e-6);
+}
+
+TEST(FastForwardOptions, ValidateNamesTheFieldAtFault) {
+  EXPECT_TRUE(FastForwardOptions().Validate().ok());
+  FastForwardOptions options;
+  options.hyperlapse.acceleration_cap = -1.0;
+  Status invalid = options.Validate();
+  EXPECT_EQ(invalid.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(invalid.message().find("hyperlapse.acceleration_cap"), std::string::npos)
+      << invalid.message();
+  options = FastForwardOptions();
+  options.egosampling.rotation_weight = std::numeric_limits<double>::infinity();
+  invalid = options.Validate();
+  EXPECT_NE(invalid.message().find("egosampling.rotation_weight"), std::string::npos)
+      << invalid.message();
+  options = FastForwardOptions();
+  options.speedup = 0.5;
+  EXPECT_NE(options.Validate().message().find("speed-up"), std::string::npos);
+}
+
+TEST(ImageGeometry, ValidateRejectsEmptyImagesAndBadFocalLengths) {
+  ImageGeometry geometry{640, 480, 500.0, 500.0};
+  EXPECT_TRUE(geometry.Validate().ok());
+  geometry.fy = 0.0;
+  EXPECT_NE(geometry.Validate().message().find("focal"), std::string::npos);
+  geometry = ImageGeometry{0, 480, 500.0, 500.0};
+  EXPECT_NE(geometry.Validate().message().find("size"), std::string::npos);
 }
 
 }  // namespace

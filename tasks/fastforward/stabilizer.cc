@@ -27,27 +27,21 @@ std::vector<SO3d> SmoothRotations(const std::vector<SO3d>& world_from_cam, doubl
   return smoothed;
 }
 
-bool StabilizerOptions::Check(std::string* why) const {
+Status StabilizerOptions::Validate() const {
   if (!(smoothing_sigma >= 0.0) || !std::isfinite(smoothing_sigma)) {
-    if (why != nullptr) *why = "the smoothing sigma must be >= 0";
-    return false;
+    return InvalidArgumentError("the smoothing sigma must be >= 0");
   }
-  if (!(crop > 0.0 && crop <= 1.0)) {
-    if (why != nullptr) *why = "the crop must be in (0, 1]";
-    return false;
-  }
+  if (!(crop > 0.0 && crop <= 1.0)) return InvalidArgumentError("the crop must be in (0, 1]");
   if (output_width < 0 || output_height < 0 || output_width % 2 != 0 || output_height % 2 != 0) {
-    if (why != nullptr) *why = "the output size must be even (or 0 for the default)";
-    return false;
+    return InvalidArgumentError("the output size must be even (or 0 for the default)");
   }
-  return true;
+  return Status::Ok();
 }
 
 StatusOr<RotationStabilizer> RotationStabilizer::Create(const CameraModel& source_camera,
                                                         const std::vector<SO3d>& world_from_cam,
                                                         const StabilizerOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(options.Validate());
   RotationStabilizer stabilizer;
   stabilizer.camera_ = std::make_shared<const CameraModel>(source_camera);
   const int crop_width = 2 * static_cast<int>(0.5 * options.crop * source_camera.width());

@@ -30,7 +30,7 @@ struct StabilizerOptions {
   int output_width = 0;          // [px]; 0: crop x source size (rounded down to even).
   int output_height = 0;
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 class RotationStabilizer {

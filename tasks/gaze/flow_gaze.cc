@@ -24,11 +24,8 @@ std::vector<double> MovingAverage(const std::vector<std::vector<double>>& curve,
 
 }  // namespace
 
-bool FlowGazeOptions::Check(std::string* why) const {
-  auto fail = [&](const char* message) {
-    if (why != nullptr) *why = message;
-    return false;
-  };
+Status FlowGazeOptions::Validate() const {
+  const auto fail = [](const char* message) { return InvalidArgumentError(message); };
   if (!(smoothing_s > 0.0)) return fail("smoothing_s must be positive");
   if (!(max_difference_fraction > 0.0)) return fail("max_difference_fraction must be positive");
   if (!(min_block_fraction >= 0.0 && min_block_fraction < 1.0)) {
@@ -36,13 +33,14 @@ bool FlowGazeOptions::Check(std::string* why) const {
   }
   if (erosion_frames < 1) return fail("erosion_frames must be at least 1");
   if (!(min_duration_s >= 0.0)) return fail("min_duration_s must be >= 0");
-  return true;
+  return Status::Ok();
 }
 
 StatusOr<FlowGazeResult> DetectFlowFixations(const DisplacementCurves& curves, int image_width,
                                              const FlowGazeOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("flow gaze options: " + why);
+  if (const Status valid = options.Validate(); !valid.ok()) {
+    return InvalidArgumentError("flow gaze options: " + valid.message());
+  }
   if (image_width <= 0) return InvalidArgumentError("flow gaze: image width must be positive");
   const int n = curves.num_frames();
   const int blocks = curves.num_blocks();

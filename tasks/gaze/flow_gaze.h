@@ -27,7 +27,7 @@ struct FlowGazeOptions {
   int erosion_frames = 10;          // A frame stays gazing when all of these around it are.
   double min_duration_s = 1.2;      // Shorter runs are dropped [s].
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 struct FlowFixation {

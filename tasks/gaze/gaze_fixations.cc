@@ -88,11 +88,8 @@ double ContextRotationDeg(const std::vector<GazeFrame>& frames, int first, int l
 
 }  // namespace
 
-bool GazeOptions::Check(std::string* why) const {
-  auto fail = [&](const char* message) {
-    if (why != nullptr) *why = message;
-    return false;
-  };
+Status GazeOptions::Validate() const {
+  const auto fail = [](const char* message) { return InvalidArgumentError(message); };
   if (!(window_s > 0.0 && std::isfinite(window_s))) return fail("window_s must be positive");
   if (!(window_step_s > 0.0 && window_step_s <= window_s)) {
     return fail("window_step_s must be in (0, window_s]");
@@ -111,10 +108,9 @@ bool GazeOptions::Check(std::string* why) const {
   if (!(min_duration_s >= 0.0 && min_duration_s < window_s)) {
     return fail("min_duration_s must be in [0, window_s)");
   }
-  if (!(context_s >= 0.0) || !(min_context_rotation_deg >= 0.0)) {
-    return fail("context_s and min_context_rotation_deg must be >= 0");
-  }
-  return true;
+  if (!(context_s >= 0.0)) return fail("context_s must be >= 0");
+  if (!(min_context_rotation_deg >= 0.0)) return fail("min_context_rotation_deg must be >= 0");
+  return Status::Ok();
 }
 
 const char* FixationKindName(FixationKind kind) {
@@ -361,8 +357,9 @@ std::optional<GazeFixation> MakeFixation(const RunTester& tester, int run_first,
 
 StatusOr<GazeResult> DetectFixations(const std::vector<GazeFrame>& frames,
                                      const GazeOptions& options, const CameraModel* camera) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("gaze options: " + why);
+  if (const Status valid = options.Validate(); !valid.ok()) {
+    return InvalidArgumentError("gaze options: " + valid.message());
+  }
   for (size_t i = 1; i < frames.size(); ++i) {
     if (!(frames[i].timestamp_s > frames[i - 1].timestamp_s)) {
       return InvalidArgumentError("gaze: frame timestamps must increase");

@@ -77,7 +77,7 @@ struct GazeOptions {
   double context_s = 5.0;                 // [s]
   double min_context_rotation_deg = 6.0;  // [deg]
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 enum class FixationKind { kConverging, kStare };

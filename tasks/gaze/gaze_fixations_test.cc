@@ -228,10 +228,14 @@ TEST(GazeFixationsTest, LostFramesDoNotMakeAStare) {
 
 TEST(GazeFixationsTest, RejectsBadOptionsAndUnorderedFrames) {
   GazeOptions options;
-  std::string why;
-  EXPECT_TRUE(options.Check(&why));
+  EXPECT_TRUE(options.Validate().ok());
   options.window_step_s = 0.0;
-  EXPECT_FALSE(options.Check(&why));
+  const Status invalid = options.Validate();
+  EXPECT_EQ(invalid.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(invalid.message().find("window_step_s"), std::string::npos) << invalid.message();
+  options = GazeOptions();
+  options.min_context_rotation_deg = -1.0;
+  EXPECT_NE(options.Validate().message().find("min_context_rotation_deg"), std::string::npos);
   EXPECT_FALSE(DetectFixations({}, options).ok());
   std::vector<GazeFrame> frames(3);
   frames[0].timestamp_s = 0.0;
