@@ -21,9 +21,10 @@ struct SvmTrainOptions {
   std::vector<double> c_grid = {1.0, 4.0, 16.0, 64.0, 256.0};
   // Multiplied by 1 / (number of features), libsvm's default gamma.
   std::vector<double> gamma_grid = {0.0625, 0.25, 1.0, 4.0, 16.0};
-  // Cross-validation folds. With groups (one a video), whole groups are held
-  // out (at most one fold a group); otherwise contiguous blocks of rows, so
-  // that neighbouring frames do not test each other.
+  // Cross-validation folds (default 5). With groups (one a video), whole
+  // groups are held out (at most one fold a group); otherwise contiguous
+  // blocks of rows, so that neighbouring frames do not test each other.
+  // Fewer folds train faster; more use more of the data for each fit.
   int folds = 5;
   bool class_weights = true;  // Weight each class by n / (2 n_class).
   bool probability = true;    // Platt scaling in the final model.

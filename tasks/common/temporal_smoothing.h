@@ -14,8 +14,10 @@
 namespace ego {
 
 struct TwoStateSmoothingOptions {
-  // Probability of a change of state from one frame to the next; 0.002 at
-  // 30 fps expects a change every ~17 s.
+  // Probability of a change of state from one frame to the next; the
+  // default 0.002 expects a change every ~17 s at 30 fps. Raise it for
+  // activities that change more often (or a lower frame rate), lower it to
+  // suppress short segments.
   double switch_probability = 0.002;
   // Posteriors are clamped to [floor, 1 - floor] before taking logs.
   double probability_floor = 1e-3;
@@ -36,8 +38,11 @@ std::vector<int> SmoothTwoStateViterbi(const std::vector<double>& probability_cl
 // past the neighbouring changes), provided the class-1 piece is clearly
 // (1.25 times) the steeper.
 struct BoundaryRefinementOptions {
-  int search_frames = 0;  // Frames either side searched; 0: no refinement.
-  int fit_frames = 30;    // Frames either side fitted.
+  // Frames either side searched; 0 (the default): no refinement. Set it
+  // (e.g. to the feature window) when the labels should change where the
+  // curve bends rather than where the classifier switched.
+  int search_frames = 0;
+  int fit_frames = 30;  // Frames either side fitted; fewer follow short flights more closely.
   Status Validate() const;
 };
 

@@ -25,9 +25,15 @@ namespace ego {
 std::vector<SO3d> SmoothRotations(const std::vector<SO3d>& world_from_cam, double sigma);
 
 struct StabilizerOptions {
-  double smoothing_sigma = 3.0;  // Of the virtual camera's rotation [output frames].
-  double crop = 0.8;             // Output field / source field, in (0, 1].
-  int output_width = 0;          // [px]; 0: crop x source size (rounded down to even).
+  // Of the virtual camera's rotation [output frames], default 3: larger is
+  // steadier but lets the view lag behind turns (and leave the crop); 0
+  // follows the egomotion exactly.
+  double smoothing_sigma = 3.0;
+  // Output field / source field, in (0, 1], default 0.8: smaller leaves more
+  // margin for the smoothing to turn into (fewer black borders) at the cost
+  // of field of view.
+  double crop = 0.8;
+  int output_width = 0;  // [px]; 0: crop x source size (rounded down to even).
   int output_height = 0;
 
   Status Validate() const;
