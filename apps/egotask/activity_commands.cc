@@ -491,9 +491,8 @@ Status WriteActivityResults(const ActivityCommandOptions& options, const Activit
 Status TrainCommandOptions::Validate() const {
   EGO_RETURN_IF_ERROR(CheckOutputPath("-o", output));
   if (data.size() % 2 != 0) return InvalidArgumentError("--data takes pairs: INPUT LABELS");
-  std::string why;
-  if (!features.Check(&why)) return InvalidArgumentError(why);
-  if (!train.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(features.Validate());
+  EGO_RETURN_IF_ERROR(train.Validate());
   return Status::Ok();
 }
 

@@ -209,8 +209,7 @@ Status FastForwardCommandOptions::Validate() const {
                                 method_name + "'");
   }
   if (!(selection.speedup > 1.0)) return InvalidArgumentError("--speedup must be more than 1");
-  std::string why;
-  if (!selection.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(selection.Validate());
   if (output.empty() && frames_path.empty()) {
     return InvalidArgumentError("give -o VIDEO and/or --frames FILE");
   }
@@ -223,7 +222,7 @@ Status FastForwardCommandOptions::Validate() const {
   if (!(bitrate_kbps >= 0.0) || !(output_fps >= 0.0)) {
     return InvalidArgumentError("--bitrate and --output-fps must be >= 0");
   }
-  if (stabilize && !stabilizer.Check(&why)) return InvalidArgumentError(why);
+  if (stabilize) EGO_RETURN_IF_ERROR(stabilizer.Validate());
   return Status::Ok();
 }
 

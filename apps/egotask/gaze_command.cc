@@ -255,9 +255,8 @@ void AddGazeIoOptions(CLI::App& app, GazeCommandOptions* options) {
 }  // namespace
 
 Status GazeCommandOptions::Validate() const {
-  std::string why;
-  if (!gaze.Check(&why)) return InvalidArgumentError(why);
-  if (!flow.Check(&why)) return InvalidArgumentError(why);
+  EGO_RETURN_IF_ERROR(gaze.Validate());
+  EGO_RETURN_IF_ERROR(flow.Validate());
   if (input.empty() && trajectory_path.empty()) {
     return InvalidArgumentError("give a VIDEO or --trajectory FILE");
   }

@@ -107,9 +107,10 @@ StatusOr<ReportModels> LoadReportModels() {
 StatusOr<FastForwardOptions> ReportFastForwardOptions(double speedup) {
   FastForwardOptions options;
   options.speedup = speedup;
-  std::string why;
-  if (!(speedup > 1.0) || !options.Check(&why)) {
-    return InvalidArgumentError("--speedup must be more than 1" + (why.empty() ? "" : ": " + why));
+  const Status valid = speedup > 1.0 ? options.Validate() : Status::Ok();
+  if (!(speedup > 1.0) || !valid.ok()) {
+    return InvalidArgumentError("--speedup must be more than 1" +
+                                (valid.ok() ? "" : ": " + valid.message()));
   }
   return options;
 }

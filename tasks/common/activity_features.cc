@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/base/stats.h"
 #include "core/geometry/so3.h"
 
 namespace ego {
@@ -21,18 +22,9 @@ std::pair<int, int> WindowSteps(int i, int length, int n) {
   return {first, last};
 }
 
-double Percentile(std::vector<double> values, double percent) {
-  if (values.empty()) return 0.0;
-  const double position = std::clamp(percent, 0.0, 100.0) / 100.0 * (values.size() - 1);
-  const size_t k = static_cast<size_t>(std::floor(position));
-  std::nth_element(values.begin(), values.begin() + k, values.end());
-  const double low = values[k];
-  if (k + 1 >= values.size()) return low;
-  const double high = *std::min_element(values.begin() + k + 1, values.end());
-  return low + (position - k) * (high - low);
-}
-
-double Median(std::vector<double> values) { return Percentile(std::move(values), 50.0); }
+// The interpolated median (the mean of the two middle elements for an even
+// count), unlike core's upper-middle Median.
+double InterpolatedMedian(std::vector<double> values) { return Percentile(std::move(values), 0.5); }
 
 // The local frame of every pose: gravity from the mean camera down axis,
 // heading from the mean horizontal forward axis around the frame.
@@ -132,7 +124,7 @@ LocalSteps ComputeLocalSteps(const Trajectory& trajectory, const LocalFrames& fr
   for (int i = 1; i < n; ++i) {
     dts.push_back(trajectory.poses[i].timestamp_s - trajectory.poses[i - 1].timestamp_s);
   }
-  const double typical_dt = std::max(Median(dts), 1e-6);
+  const double typical_dt = std::max(InterpolatedMedian(dts), 1e-6);
   for (int i = 1; i < n; ++i) {
     const TrajectoryPose& previous = trajectory.poses[i - 1];
     const TrajectoryPose& current = trajectory.poses[i];
@@ -269,28 +261,19 @@ bool ParseFeatureKind(const std::string& name, FeatureKind* kind) {
   return true;
 }
 
-bool ActivityFeatureOptions::Check(std::string* why) const {
-  if (window_frames < 2) {
-    *why = "window_frames must be at least 2";
-    return false;
-  }
+Status ActivityFeatureOptions::Validate() const {
+  if (window_frames < 2) return InvalidArgumentError("window_frames must be at least 2");
   if (context_frames != 0 && context_frames < window_frames) {
-    *why = "context_frames must be 0 or at least window_frames";
-    return false;
+    return InvalidArgumentError("context_frames must be 0 or at least window_frames");
   }
   if (heading_half_window < 0) {
-    *why = "heading_half_window must not be negative";
-    return false;
+    return InvalidArgumentError("heading_half_window must not be negative");
   }
-  if (!(min_scale >= 0.0)) {
-    *why = "min_scale must not be negative";
-    return false;
-  }
+  if (!(min_scale >= 0.0)) return InvalidArgumentError("min_scale must not be negative");
   if (!(scale_percentile > 0.0 && scale_percentile <= 100.0)) {
-    *why = "scale_percentile must be in (0, 100]";
-    return false;
+    return InvalidArgumentError("scale_percentile must be in (0, 100]");
   }
-  return true;
+  return Status::Ok();
 }
 
 StatusOr<LocalTranslationCurves> ComputeLocalTranslationCurves(
@@ -314,8 +297,9 @@ StatusOr<LocalTranslationCurves> ComputeLocalTranslationCurves(
 
 StatusOr<FeatureMatrix> ComputeEgomotionFeatures(const Trajectory& trajectory,
                                                  const ActivityFeatureOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("activity features: " + why);
+  if (const Status valid = options.Validate(); !valid.ok()) {
+    return InvalidArgumentError("activity features: " + valid.message());
+  }
   const int n = static_cast<int>(trajectory.poses.size());
   if (n < 2)
     return InvalidArgumentError("activity features: the trajectory has fewer than 2 poses");
@@ -334,7 +318,8 @@ StatusOr<FeatureMatrix> ComputeEgomotionFeatures(const Trajectory& trajectory,
   }
   // The robust per-video scale, with its floor (see the header); with a zero
   // floor a trajectory that never moves keeps unit scale.
-  features.scale = std::max(Percentile(window_paths, options.scale_percentile), options.min_scale);
+  features.scale =
+      std::max(Percentile(window_paths, options.scale_percentile / 100.0), options.min_scale);
   if (!(features.scale > kEpsilon)) features.scale = 1.0;
 
   AppendTranslationNames("", &features.names);
@@ -389,8 +374,9 @@ StatusOr<FeatureMatrix> ComputeEgomotionFeatures(const Trajectory& trajectory,
 
 StatusOr<FeatureMatrix> ComputeFlowFeatures(const DisplacementCurves& curves, int width, int height,
                                             const ActivityFeatureOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("flow features: " + why);
+  if (const Status valid = options.Validate(); !valid.ok()) {
+    return InvalidArgumentError("flow features: " + valid.message());
+  }
   const int n = curves.num_frames();
   const int blocks = curves.num_blocks();
   if (n < 2) return InvalidArgumentError("flow features: fewer than 2 frames");
@@ -411,7 +397,7 @@ StatusOr<FeatureMatrix> ComputeFlowFeatures(const DisplacementCurves& curves, in
   for (int f = 1; f < n; ++f) {
     std::vector<double> dy(blocks);
     for (int b = 0; b < blocks; ++b) dy[b] = curves.y[f][b] - curves.y[f - 1][b];
-    median_dy[f] = Median(dy) / width;
+    median_dy[f] = InterpolatedMedian(dy) / width;
   }
 
   FeatureMatrix features;
@@ -437,7 +423,7 @@ StatusOr<FeatureMatrix> ComputeFlowFeatures(const DisplacementCurves& curves, in
       magnitude += std::hypot(dx[b], dy[b]);
       expansion += radial[b].dot(Eigen::Vector2d(dx[b], dy[b]));
     }
-    const double mx = Median(dx), my = Median(dy);
+    const double mx = InterpolatedMedian(dx), my = InterpolatedMedian(dy);
     double spread_x = 0.0, spread_y = 0.0;
     for (int b = 0; b < blocks; ++b) {
       spread_x += std::abs(dx[b] - mx);

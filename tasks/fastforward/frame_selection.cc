@@ -3,27 +3,18 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+
+#include "core/base/stats.h"
+#include "core/base/timing.h"
 
 namespace ego {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNeutralCost = 0.5;  // Geometric cost of an edge touching a lost pose.
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
-  return values[mid];
-}
 
 // Pixel offset from the principal point of the direction `ray_in_cam`;
 // nullopt when it points sideways or backwards (no image position).
@@ -333,47 +324,55 @@ double ImageGeometry::half_diagonal() const {
   return 0.5 * std::hypot(static_cast<double>(width), static_cast<double>(height));
 }
 
-bool ImageGeometry::Check(std::string* why) const {
-  if (width <= 0 || height <= 0) {
-    if (why != nullptr) *why = "the image size must be positive";
-    return false;
-  }
+Status ImageGeometry::Validate() const {
+  if (width <= 0 || height <= 0) return InvalidArgumentError("the image size must be positive");
   if (!(fx > 0.0) || !(fy > 0.0) || !std::isfinite(fx) || !std::isfinite(fy)) {
-    if (why != nullptr) *why = "the focal lengths must be positive";
-    return false;
+    return InvalidArgumentError("the focal lengths must be positive");
   }
-  return true;
+  return Status::Ok();
 }
 
-bool FastForwardOptions::Check(std::string* why) const {
-  const auto fail = [why](const std::string& message) {
-    if (why != nullptr) *why = message;
-    return false;
-  };
+namespace {
+
+// `value` is finite and >= 0, or the error names `field`.
+Status ValidateWeight(double value, const char* field) {
+  if (!(value >= 0.0) || !std::isfinite(value)) {
+    return InvalidArgumentError(std::string(field) + " must be finite and >= 0");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status FastForwardOptions::Validate() const {
+  const auto fail = [](const std::string& message) { return InvalidArgumentError(message); };
   if (!(speedup >= 1.0) || !std::isfinite(speedup)) return fail("the speed-up must be at least 1");
   if (endpoint_frames < 0) return fail("endpoint_frames must be >= 0");
   const EgoSamplingOptions& e = egosampling;
-  for (double w :
-       {e.shakiness_weight, e.velocity_weight, e.appearance_weight, e.forwardness_weight,
-        hyperlapse.velocity_weight, hyperlapse.acceleration_weight, hyperlapse.velocity_cap,
-        hyperlapse.acceleration_cap, hyperlapse.no_overlap_cost}) {
-    if (!(w >= 0.0) || !std::isfinite(w)) return fail("weights and caps must be finite and >= 0");
-  }
+  const HyperlapseOptions& h = hyperlapse;
+  const std::pair<double, const char*> weights[] = {
+      {e.shakiness_weight, "egosampling.shakiness_weight"},
+      {e.velocity_weight, "egosampling.velocity_weight"},
+      {e.appearance_weight, "egosampling.appearance_weight"},
+      {e.forwardness_weight, "egosampling.forwardness_weight"},
+      {h.velocity_weight, "hyperlapse.velocity_weight"},
+      {h.acceleration_weight, "hyperlapse.acceleration_weight"},
+      {h.velocity_cap, "hyperlapse.velocity_cap"},
+      {h.acceleration_cap, "hyperlapse.acceleration_cap"},
+      {h.no_overlap_cost, "hyperlapse.no_overlap_cost"}};
+  for (const auto& [value, field] : weights) EGO_RETURN_IF_ERROR(ValidateWeight(value, field));
   if (!(e.max_skip_factor >= 1.0) || e.max_skip_factor * speedup > 60000.0) {
     return fail("max_skip_factor must be at least 1 (and tau below 60000 frames)");
   }
   if (!(e.min_translation_fraction >= 0.0)) return fail("min_translation_fraction must be >= 0");
-  if (!(e.rotation_weight >= 0.0) || !std::isfinite(e.rotation_weight)) {
-    return fail("weights and caps must be finite and >= 0");
-  }
+  EGO_RETURN_IF_ERROR(ValidateWeight(e.rotation_weight, "egosampling.rotation_weight"));
   if (!(e.speed_tolerance >= 0.0) || !(e.speed_tolerance < 1.0)) {
     return fail("the speed tolerance must be in [0, 1)");
   }
   if (e.max_second_order_solves < 1) return fail("max_second_order_solves must be at least 1");
-  if (hyperlapse.window < 2 || hyperlapse.window > 60000) {
+  if (h.window < 2 || h.window > 60000)
     return fail("the hyperlapse window must be 2 to 60000 frames");
-  }
-  return true;
+  return Status::Ok();
 }
 
 std::string FastForwardSummary::BriefReport() const {
@@ -437,11 +436,10 @@ std::vector<int> ShortestPathFirstOrder(const EdgeCostTable& edges, int start_no
   return path;
 }
 
-StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
-                                            const FastForwardOptions& options,
-                                            FastForwardSummary* summary) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError(why);
+namespace {
+
+// The input's sizes and order, and its geometry where a method needs it.
+Status ValidateInput(const FastForwardInput& input, FastForwardMethod method) {
   const size_t n_frames = input.frame_indices.size();
   if (n_frames == 0) return InvalidArgumentError("no frames to select from");
   if (input.world_from_cam.size() != n_frames ||
@@ -454,154 +452,213 @@ StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
       return InvalidArgumentError("frame indices must increase");
     }
   }
-  if (options.method != FastForwardMethod::kUniform && !input.geometry.Check(&why)) {
-    return InvalidArgumentError("image geometry: " + why);
+  if (method != FastForwardMethod::kUniform) {
+    if (const Status valid = input.geometry.Validate(); !valid.ok()) {
+      return InvalidArgumentError("image geometry: " + valid.message());
+    }
   }
+  return Status::Ok();
+}
+
+// The EgoSampling edge costs (without the speed offset) and the geometry of
+// every edge, at [i * tau + s - 1] both.
+struct EgoSamplingGraph {
+  EdgeCostTable table;
+  std::vector<EdgeGeometry> geometry;
+};
+
+EgoSamplingGraph BuildEgoSamplingGraph(const FastForwardInput& input, const EgoSamplingOptions& o,
+                                       const EgoSamplingCosts& costs, double v, int tau,
+                                       FastForwardSummary* s) {
+  const int n = static_cast<int>(input.frame_indices.size());
+  EgoSamplingGraph graph{EdgeCostTable(n, tau),
+                         std::vector<EdgeGeometry>(static_cast<size_t>(n) * tau)};
+  const bool appearance = !input.histograms.empty() && o.appearance_weight > 0.0;
+  for (int i = 0; i < n; ++i) {
+    for (int step = 1; step <= std::min(tau, n - 1 - i); ++step) {
+      const EdgeGeometry g = costs.Geometry(i, i + step);
+      const double velocity = std::pow(std::log(FrameStep(input, i, step) / v), 2);
+      const double look = appearance
+                              ? HistogramDistance(input.histograms[static_cast<size_t>(i)],
+                                                  input.histograms[static_cast<size_t>(i + step)])
+                              : 0.0;
+      const double forward_weight = o.second_order ? o.forwardness_weight : o.shakiness_weight;
+      graph.table.at(i, step) = forward_weight * g.forwardness + o.rotation_weight * g.rotation +
+                                o.velocity_weight * velocity + o.appearance_weight * look;
+      graph.geometry[static_cast<size_t>(i) * tau + (step - 1)] = g;
+      ++s->edges;
+    }
+  }
+  return graph;
+}
+
+// The EgoSampling path: the first-order search for the speed offset, then
+// (second order) the pair DP from there, keeping the first-order path when
+// the second-order search ends farther off the speed-up.
+std::vector<int> SolveEgoSampling(const FastForwardInput& input, const EgoSamplingOptions& o,
+                                  const EgoSamplingCosts& costs, const EgoSamplingGraph& graph,
+                                  double v, int endpoint_nodes, FastForwardSummary* s) {
+  const EdgeCostTable& table = graph.table;
+  const int tau = table.max_skip;
+  // Every edge with mu added: the speed control (EgoSamplingOptions::speed_tolerance).
+  EdgeCostTable offset_table = table;
+  const auto with_offset = [&](double mu) -> const EdgeCostTable& {
+    for (size_t k = 0; k < table.cost.size(); ++k) offset_table.cost[k] = table.cost[k] + mu;
+    return offset_table;
+  };
+  const auto first_order = [&](double mu) {
+    return ShortestPathFirstOrder(with_offset(mu), endpoint_nodes, endpoint_nodes);
+  };
+  // The first-order search is cheap (O(N tau) a solve): it finds the offset
+  // of the first-order problem, from which the second order starts.
+  std::vector<int> nodes;
+  double mu = 0.0;
+  int solves = 0;
+  const double step = std::max(1.0, 0.05 * o.velocity_weight);
+  const bool control = o.speed_tolerance > 0.0;
+  if (!o.second_order || control) {
+    nodes = SolveHoldingSpeed(input, first_order, v, o.speed_tolerance, step, 30, &mu, &solves);
+  }
+  const auto pair_cost_of = [&](int h, int i, int j) {
+    return o.shakiness_weight *
+           costs.EpipoleChange(graph.geometry[static_cast<size_t>(h) * tau + (i - h - 1)],
+                               graph.geometry[static_cast<size_t>(i) * tau + (j - i - 1)]);
+  };
+  if (o.second_order) {
+    const auto second_order = [&](double m) {
+      return ShortestPathSecondOrder(with_offset(m), endpoint_nodes, endpoint_nodes, pair_cost_of);
+    };
+    // Each edge more brings a pair more: start from the first-order offset
+    // less the mean pair cost along the first-order path.
+    double pair_sum = 0.0;
+    for (size_t k = 2; control && k < nodes.size(); ++k) {
+      pair_sum += pair_cost_of(nodes[k - 2], nodes[k - 1], nodes[k]);
+    }
+    const double mean_pair =
+        control && nodes.size() > 2 ? pair_sum / static_cast<double>(nodes.size() - 2) : 0.0;
+    int second_solves = 0;
+    double second_mu = mu - mean_pair;
+    std::vector<int> second = SolveHoldingSpeed(
+        input, second_order, v, o.speed_tolerance, std::max(step, 0.5 * mean_pair),
+        o.max_second_order_solves, &second_mu, &second_solves);
+    solves += second_solves;
+    // The second-order speed-up jumps more with mu: when its search ends
+    // outside the tolerance and farther than the first order's, the
+    // first-order path (which sees all but D) is kept.
+    const double error_first = std::abs(PathSpeedup(input, nodes) - v);
+    const double error_second = std::abs(PathSpeedup(input, second) - v);
+    if (!control || error_second <= o.speed_tolerance * v || error_second <= error_first ||
+        nodes.empty()) {
+      nodes = std::move(second);
+      mu = second_mu;
+    }
+  }
+  s->speed_offset = mu;
+  s->solves = solves;
+  for (size_t k = 1; k < nodes.size(); ++k) {
+    s->total_cost += table.at(nodes[k - 1], nodes[k] - nodes[k - 1]);
+    if (o.second_order && k >= 2) {
+      s->total_cost += pair_cost_of(nodes[k - 2], nodes[k - 1], nodes[k]);
+    }
+  }
+  return nodes;
+}
+
+std::vector<int> SelectEgoSampling(const FastForwardInput& input, const EgoSamplingOptions& o,
+                                   double v, int endpoint_nodes, SteadyClock::time_point cost_start,
+                                   FastForwardSummary* s) {
+  const int tau = NodeSkipFor(input, std::ceil(o.max_skip_factor * v));
+  s->max_skip = tau;
+  const EgoSamplingCosts costs(input, o);
+  const EgoSamplingGraph graph = BuildEgoSamplingGraph(input, o, costs, v, tau, s);
+  s->cost_time_s = SecondsSince(cost_start);
+  const auto solve_start = SteadyClock::now();
+  std::vector<int> nodes = SolveEgoSampling(input, o, costs, graph, v, endpoint_nodes, s);
+  s->solve_time_s = SecondsSince(solve_start);
+  return nodes;
+}
+
+// Hyperlapse's C(i, j) of every edge: the image-centre motion (γ without
+// overlap) plus the capped velocity cost.
+EdgeCostTable HyperlapseEdgeCosts(const FastForwardInput& input, const HyperlapseOptions& o,
+                                  double v, int tau, FastForwardSummary* s) {
+  const int n = static_cast<int>(input.frame_indices.size());
+  EdgeCostTable table(n, tau);
+  const double half_diagonal = input.geometry.half_diagonal();
+  const double gamma =
+      o.no_overlap_cost > 0.0 ? o.no_overlap_cost : o.velocity_weight * o.velocity_cap;
+  const bool have_valid = !input.pose_valid.empty();
+  for (int i = 0; i < n; ++i) {
+    for (int step = 1; step <= std::min(tau, n - 1 - i); ++step) {
+      const int j = i + step;
+      double matching = 0.5 * half_diagonal;
+      if (have_valid && (!input.pose_valid[static_cast<size_t>(i)] ||
+                         !input.pose_valid[static_cast<size_t>(j)])) {
+        matching = 0.5 * half_diagonal;  // Unknown alignment: half the cap.
+      } else {
+        const SO3d j_from_i = input.world_from_cam[static_cast<size_t>(j)].rotation().inverse() *
+                              input.world_from_cam[static_cast<size_t>(i)].rotation();
+        const std::optional<Eigen::Vector2d> centre_of_i_in_j =
+            ImageOffset(j_from_i * Eigen::Vector3d::UnitZ(), input.geometry);
+        // γ: the centre leaves the image, the frames do not overlap.
+        const bool overlap = centre_of_i_in_j &&
+                             std::abs(centre_of_i_in_j->x()) < 0.5 * input.geometry.width &&
+                             std::abs(centre_of_i_in_j->y()) < 0.5 * input.geometry.height;
+        matching = overlap ? centre_of_i_in_j->norm() : gamma;
+      }
+      const double dv = FrameStep(input, i, step) - v;
+      table.at(i, step) = matching + o.velocity_weight * std::min(dv * dv, o.velocity_cap);
+      ++s->edges;
+    }
+  }
+  return table;
+}
+
+std::vector<int> SelectHyperlapse(const FastForwardInput& input, const HyperlapseOptions& o,
+                                  double v, int endpoint_nodes, SteadyClock::time_point cost_start,
+                                  FastForwardSummary* s) {
+  const int tau = NodeSkipFor(input, std::max<double>(o.window, std::ceil(2.0 * v)));
+  s->max_skip = tau;
+  const EdgeCostTable table = HyperlapseEdgeCosts(input, o, v, tau, s);
+  s->cost_time_s = SecondsSince(cost_start);
+  const auto solve_start = SteadyClock::now();
+  const auto pair_cost = [&](int h, int i, int j) {
+    const double da = FrameStep(input, i, j - i) - FrameStep(input, h, i - h);
+    return o.acceleration_weight * std::min(da * da, o.acceleration_cap);
+  };
+  std::vector<int> nodes =
+      ShortestPathSecondOrder(table, endpoint_nodes, endpoint_nodes, pair_cost, &s->total_cost);
+  s->solve_time_s = SecondsSince(solve_start);
+  return nodes;
+}
+
+}  // namespace
+
+StatusOr<std::vector<int64_t>> SelectFrames(const FastForwardInput& input,
+                                            const FastForwardOptions& options,
+                                            FastForwardSummary* summary) {
+  EGO_RETURN_IF_ERROR(options.Validate());
+  EGO_RETURN_IF_ERROR(ValidateInput(input, options.method));
   FastForwardSummary local;
   FastForwardSummary& s = summary != nullptr ? *summary : local;
   s = FastForwardSummary();
   s.method = FastForwardMethodName(options.method);
-  s.frames = static_cast<int64_t>(n_frames);
-  const int n = static_cast<int>(n_frames);
+  s.frames = static_cast<int64_t>(input.frame_indices.size());
   const double v = options.speedup;
   const int endpoint_nodes =
       NodeSkipFor(input, options.endpoint_frames > 0 ? options.endpoint_frames : std::round(v));
 
   std::vector<int> nodes;
-  const auto cost_start = std::chrono::steady_clock::now();
-  if (n == 1) {
+  const auto cost_start = SteadyClock::now();
+  if (input.frame_indices.size() == 1) {
     nodes = {0};
   } else if (options.method == FastForwardMethod::kUniform) {
     nodes = SelectUniform(input, v);
     s.max_skip = static_cast<int>(std::ceil(v));
   } else if (options.method == FastForwardMethod::kEgoSampling) {
-    const EgoSamplingOptions& o = options.egosampling;
-    const int tau = NodeSkipFor(input, std::ceil(o.max_skip_factor * v));
-    s.max_skip = tau;
-    const EgoSamplingCosts costs(input, o);
-    EdgeCostTable table(n, tau);
-    std::vector<EdgeGeometry> geometry(static_cast<size_t>(n) * tau);
-    const bool appearance = !input.histograms.empty() && o.appearance_weight > 0.0;
-    for (int i = 0; i < n; ++i) {
-      for (int step = 1; step <= std::min(tau, n - 1 - i); ++step) {
-        const EdgeGeometry g = costs.Geometry(i, i + step);
-        const double velocity = std::pow(std::log(FrameStep(input, i, step) / v), 2);
-        const double look = appearance
-                                ? HistogramDistance(input.histograms[static_cast<size_t>(i)],
-                                                    input.histograms[static_cast<size_t>(i + step)])
-                                : 0.0;
-        const double forward_weight = o.second_order ? o.forwardness_weight : o.shakiness_weight;
-        table.at(i, step) = forward_weight * g.forwardness + o.rotation_weight * g.rotation +
-                            o.velocity_weight * velocity + o.appearance_weight * look;
-        geometry[static_cast<size_t>(i) * tau + (step - 1)] = g;
-        ++s.edges;
-      }
-    }
-    s.cost_time_s = SecondsSince(cost_start);
-    const auto solve_start = std::chrono::steady_clock::now();
-    // Every edge with mu added: the speed control (EgoSamplingOptions::speed_tolerance).
-    EdgeCostTable offset_table = table;
-    const auto with_offset = [&](double mu) -> const EdgeCostTable& {
-      for (size_t k = 0; k < table.cost.size(); ++k) offset_table.cost[k] = table.cost[k] + mu;
-      return offset_table;
-    };
-    const auto first_order = [&](double mu) {
-      return ShortestPathFirstOrder(with_offset(mu), endpoint_nodes, endpoint_nodes);
-    };
-    // The first-order search is cheap (O(N tau) a solve): it finds the offset
-    // of the first-order problem, from which the second order starts.
-    double mu = 0.0;
-    int solves = 0;
-    const double step = std::max(1.0, 0.05 * o.velocity_weight);
-    const bool control = o.speed_tolerance > 0.0;
-    if (!o.second_order || control) {
-      nodes = SolveHoldingSpeed(input, first_order, v, o.speed_tolerance, step, 30, &mu, &solves);
-    }
-    const auto pair_cost_of = [&](int h, int i, int j) {
-      return o.shakiness_weight *
-             costs.EpipoleChange(geometry[static_cast<size_t>(h) * tau + (i - h - 1)],
-                                 geometry[static_cast<size_t>(i) * tau + (j - i - 1)]);
-    };
-    if (o.second_order) {
-      const auto second_order = [&](double m) {
-        return ShortestPathSecondOrder(with_offset(m), endpoint_nodes, endpoint_nodes,
-                                       pair_cost_of);
-      };
-      // Each edge more brings a pair more: start from the first-order offset
-      // less the mean pair cost along the first-order path.
-      double pair_sum = 0.0;
-      for (size_t k = 2; control && k < nodes.size(); ++k) {
-        pair_sum += pair_cost_of(nodes[k - 2], nodes[k - 1], nodes[k]);
-      }
-      const double mean_pair =
-          control && nodes.size() > 2 ? pair_sum / static_cast<double>(nodes.size() - 2) : 0.0;
-      int second_solves = 0;
-      double second_mu = mu - mean_pair;
-      std::vector<int> second = SolveHoldingSpeed(
-          input, second_order, v, o.speed_tolerance, std::max(step, 0.5 * mean_pair),
-          o.max_second_order_solves, &second_mu, &second_solves);
-      solves += second_solves;
-      // The second-order speed-up jumps more with mu: when its search ends
-      // outside the tolerance and farther than the first order's, the
-      // first-order path (which sees all but D) is kept.
-      const double error_first = std::abs(PathSpeedup(input, nodes) - v);
-      const double error_second = std::abs(PathSpeedup(input, second) - v);
-      if (!control || error_second <= o.speed_tolerance * v || error_second <= error_first ||
-          nodes.empty()) {
-        nodes = std::move(second);
-        mu = second_mu;
-      }
-    }
-    s.speed_offset = mu;
-    s.solves = solves;
-    for (size_t k = 1; k < nodes.size(); ++k) {
-      s.total_cost += table.at(nodes[k - 1], nodes[k] - nodes[k - 1]);
-      if (o.second_order && k >= 2) {
-        s.total_cost += pair_cost_of(nodes[k - 2], nodes[k - 1], nodes[k]);
-      }
-    }
-    s.solve_time_s = SecondsSince(solve_start);
+    nodes = SelectEgoSampling(input, options.egosampling, v, endpoint_nodes, cost_start, &s);
   } else {
-    const HyperlapseOptions& o = options.hyperlapse;
-    const int tau = NodeSkipFor(input, std::max<double>(o.window, std::ceil(2.0 * v)));
-    s.max_skip = tau;
-    EdgeCostTable table(n, tau);
-    const double half_diagonal = input.geometry.half_diagonal();
-    const double gamma =
-        o.no_overlap_cost > 0.0 ? o.no_overlap_cost : o.velocity_weight * o.velocity_cap;
-    const bool have_valid = !input.pose_valid.empty();
-    for (int i = 0; i < n; ++i) {
-      for (int step = 1; step <= std::min(tau, n - 1 - i); ++step) {
-        const int j = i + step;
-        double matching = 0.5 * half_diagonal;
-        if (have_valid && (!input.pose_valid[static_cast<size_t>(i)] ||
-                           !input.pose_valid[static_cast<size_t>(j)])) {
-          matching = 0.5 * half_diagonal;  // Unknown alignment: half the cap.
-        } else {
-          const SO3d j_from_i = input.world_from_cam[static_cast<size_t>(j)].rotation().inverse() *
-                                input.world_from_cam[static_cast<size_t>(i)].rotation();
-          const std::optional<Eigen::Vector2d> centre_of_i_in_j =
-              ImageOffset(j_from_i * Eigen::Vector3d::UnitZ(), input.geometry);
-          // γ: the centre leaves the image, the frames do not overlap.
-          const bool overlap = centre_of_i_in_j &&
-                               std::abs(centre_of_i_in_j->x()) < 0.5 * input.geometry.width &&
-                               std::abs(centre_of_i_in_j->y()) < 0.5 * input.geometry.height;
-          matching = overlap ? centre_of_i_in_j->norm() : gamma;
-        }
-        const double dv = FrameStep(input, i, step) - v;
-        table.at(i, step) = matching + o.velocity_weight * std::min(dv * dv, o.velocity_cap);
-        ++s.edges;
-      }
-    }
-    s.cost_time_s = SecondsSince(cost_start);
-    const auto solve_start = std::chrono::steady_clock::now();
-    const auto pair_cost = [&](int h, int i, int j) {
-      const double da = FrameStep(input, i, j - i) - FrameStep(input, h, i - h);
-      return o.acceleration_weight * std::min(da * da, o.acceleration_cap);
-    };
-    nodes =
-        ShortestPathSecondOrder(table, endpoint_nodes, endpoint_nodes, pair_cost, &s.total_cost);
-    s.solve_time_s = SecondsSince(solve_start);
+    nodes = SelectHyperlapse(input, options.hyperlapse, v, endpoint_nodes, cost_start, &s);
   }
   if (options.method == FastForwardMethod::kUniform) s.cost_time_s = SecondsSince(cost_start);
   if (nodes.empty()) return InternalError("no path through the frame graph");
