@@ -97,9 +97,18 @@ FloorTiltOptions EgomotionOptions::FloorTilt() const {
   return tilt;
 }
 
+namespace {
+// True when `status` is ok; otherwise copies its message into `why`.
+bool Valid(const Status& status, std::string* why) {
+  if (!status.ok()) *why = status.message();
+  return status.ok();
+}
+}  // namespace
+
 bool EgomotionOptions::Check(std::string* why) const {
-  if (!undistort.Check(why) || !tracker.Check(why) || !mapper.Check(why) ||
-      !rotation_prior.Check(why) || !loop.Check(why)) {
+  if (!Valid(undistort.Validate(), why) || !Valid(tracker.Validate(), why) ||
+      !Valid(mapper.Validate(), why) || !Valid(rotation_prior.Validate(), why) ||
+      !Valid(loop.Validate(), why)) {
     return false;
   }
   if (pyramid_levels < tracker.coarsest_level + 1) {
@@ -128,7 +137,7 @@ bool EgomotionOptions::Check(std::string* why) const {
   if (check_keyframe_rotations &&
       (rotation_check_span < 1 || !(rotation_check_prior_veto_deg >= 0.0) ||
        !(rotation_check_edges_veto_deg >= 0.0) || rotation_check_triangle_min_inliers < 5 ||
-       !rotation_check.Check(why))) {
+       !Valid(rotation_check.Validate(), why))) {
     if (rotation_check_span < 1) *why = "rotation_check_span must be at least 1";
     if (rotation_check_triangle_min_inliers < 5)
       *why = "rotation_check_triangle_min_inliers must be at least 5";
@@ -139,7 +148,7 @@ bool EgomotionOptions::Check(std::string* why) const {
     return false;
   }
   if (ground_scale &&
-      (!ground.Check(why) || !(ground_scale_gain > 0.0 && ground_scale_gain <= 1.0) ||
+      (!Valid(ground.Validate(), why) || !(ground_scale_gain > 0.0 && ground_scale_gain <= 1.0) ||
        ground_reference_keyframes < 1 || !(ground_max_log_ratio > 0.0) ||
        ground_confirm_keyframes < 1 || !(ground_scale_agree_log >= 0.0))) {
     if (why->empty() || why->rfind("ground", 0) != 0) {
@@ -149,12 +158,17 @@ bool EgomotionOptions::Check(std::string* why) const {
     }
     return false;
   }
-  if (ground_tilt && (!ground.Check(why) || !FloorTilt().Check(why))) return false;
+  if (ground_tilt && (!Valid(ground.Validate(), why) || !Valid(FloorTilt().Validate(), why))) {
+    return false;
+  }
   if (!(rotation_prior_reject_deg >= 0.0)) {
     *why = "rotation_prior_reject_deg must be >= 0";
     return false;
   }
-  if (manhattan && (!manhattan_lines.Check(why) || !manhattan_correction.Check(why))) return false;
+  if (manhattan &&
+      (!Valid(manhattan_lines.Validate(), why) || !Valid(manhattan_correction.Validate(), why))) {
+    return false;
+  }
   if (max_lost_frames < 1 || !(max_rotation_hypothesis_deg >= 0.0)) {
     *why = "max_lost_frames must be at least 1";
     return false;

@@ -44,9 +44,10 @@ StatusOr<std::string> ReadWholeFile(const std::string& path) {
 
 // Checks the distortion count, the numbers and the model name, naming the file.
 Status Finish(const std::string& path, const CameraCalibration& calibration) {
-  std::string why;
   // A file whose values make no camera is bad input (exit 1), not a usage error.
-  if (!calibration.Check(&why)) return DataLossError(path + ": " + why);
+  if (const Status invalid = calibration.Validate(); !invalid.ok()) {
+    return DataLossError(path + ": " + invalid.message());
+  }
   return Status::Ok();
 }
 
@@ -451,9 +452,9 @@ std::string CalibrationToJson(const CameraCalibration& calibration) {
 }
 
 Status WriteCalibrationJson(const std::string& path, const CameraCalibration& calibration) {
-  std::string why;
-  if (!calibration.Check(&why)) {
-    return InvalidArgumentError(path + ": refusing to write a bad calibration: " + why);
+  if (const Status invalid = calibration.Validate(); !invalid.ok()) {
+    return InvalidArgumentError(path +
+                                ": refusing to write a bad calibration: " + invalid.message());
   }
   return WriteFileAtomically(path, CalibrationToJson(calibration));
 }

@@ -20,8 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   ego::StatusOr<ego::CameraCalibration> calibration = ego::ReadCalibrationFile(path);
   if (calibration.ok()) {
     // What the reader accepts must pass the check and make a camera.
-    std::string why;
-    if (!calibration->Check(&why)) __builtin_trap();
+    if (!calibration->Validate().ok()) __builtin_trap();
     if (!ego::MakeCameraModel(*calibration).ok()) __builtin_trap();
   }
   return 0;

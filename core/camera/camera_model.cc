@@ -79,50 +79,49 @@ std::optional<CameraModelType> ParseCameraModelType(std::string_view name) {
   return std::nullopt;
 }
 
-bool CameraCalibration::Check(std::string* why) const {
-  auto fail = [why](std::string message) {
-    if (why != nullptr) *why = std::move(message);
-    return false;
-  };
+Status CameraCalibration::Validate() const {
   const std::optional<CameraModelType> type = ParseCameraModelType(model);
   if (!type) {
-    return fail("unknown camera model '" + model +
-                "' (expected pinhole, radtan/opencv/plumb_bob or equidistant/fisheye)");
+    return InvalidArgumentError(
+        "unknown camera model '" + model +
+        "' (expected pinhole, radtan/opencv/plumb_bob or equidistant/fisheye)");
   }
   if (width <= 0 || height <= 0) {
-    return fail("image size " + std::to_string(width) + "x" + std::to_string(height) +
-                " is not positive");
+    return InvalidArgumentError("image size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " is not positive");
   }
-  if (!std::isfinite(fx)) return fail("fx is not a finite number");
-  if (!std::isfinite(fy)) return fail("fy is not a finite number");
-  if (!(fx > 0.0)) return fail("fx = " + FormatNumber(fx) + " is not > 0");
-  if (!(fy > 0.0)) return fail("fy = " + FormatNumber(fy) + " is not > 0");
+  if (!std::isfinite(fx)) return InvalidArgumentError("fx is not a finite number");
+  if (!std::isfinite(fy)) return InvalidArgumentError("fy is not a finite number");
+  if (!(fx > 0.0)) return InvalidArgumentError("fx = " + FormatNumber(fx) + " is not > 0");
+  if (!(fy > 0.0)) return InvalidArgumentError("fy = " + FormatNumber(fy) + " is not > 0");
   // The image spans [-0.5, width - 0.5]; a principal point outside it is
   // always a mistake (a calibration for another resolution, swapped fields).
-  if (!std::isfinite(cx) || !std::isfinite(cy)) return fail("the principal point is not finite");
+  if (!std::isfinite(cx) || !std::isfinite(cy))
+    return InvalidArgumentError("the principal point is not finite");
   if (cx < -0.5 || cx > width - 0.5) {
-    return fail("cx = " + FormatNumber(cx) + " is outside the image width " +
-                std::to_string(width));
+    return InvalidArgumentError("cx = " + FormatNumber(cx) + " is outside the image width " +
+                                std::to_string(width));
   }
   if (cy < -0.5 || cy > height - 0.5) {
-    return fail("cy = " + FormatNumber(cy) + " is outside the image height " +
-                std::to_string(height));
+    return InvalidArgumentError("cy = " + FormatNumber(cy) + " is outside the image height " +
+                                std::to_string(height));
   }
   const DistortionCount count = DistortionCountOf(*type);
   if (distortion.size() < count.min || distortion.size() > count.max) {
     const std::string expected =
         count.min == count.max ? std::to_string(count.min)
                                : std::to_string(count.min) + " or " + std::to_string(count.max);
-    return fail(std::string("model ") + CameraModelTypeName(*type) + " takes " + expected +
-                " distortion coefficients (" + DistortionLayout(*type) + "), got " +
-                std::to_string(distortion.size()));
+    return InvalidArgumentError(std::string("model ") + CameraModelTypeName(*type) + " takes " +
+                                expected + " distortion coefficients (" + DistortionLayout(*type) +
+                                "), got " + std::to_string(distortion.size()));
   }
   for (size_t i = 0; i < distortion.size(); ++i) {
     if (!std::isfinite(distortion[i])) {
-      return fail("distortion coefficient " + std::to_string(i) + " is not a finite number");
+      return InvalidArgumentError("distortion coefficient " + std::to_string(i) +
+                                  " is not a finite number");
     }
   }
-  return true;
+  return Status::Ok();
 }
 
 bool CameraModel::Project(const Eigen::Vector3d& point_in_cam, Eigen::Vector2d* pixel,
@@ -191,8 +190,9 @@ CameraCalibration CameraModel::ToCalibration() const {
 }
 
 StatusOr<CameraModel> MakeCameraModel(const CameraCalibration& calibration) {
-  std::string why;
-  if (!calibration.Check(&why)) return InvalidArgumentError("bad calibration: " + why);
+  if (const Status invalid = calibration.Validate(); !invalid.ok()) {
+    return InvalidArgumentError("bad calibration: " + invalid.message());
+  }
   const CameraCalibration& c = calibration;
   const std::vector<double>& d = c.distortion;
   switch (*ParseCameraModelType(c.model)) {
@@ -233,8 +233,9 @@ std::string DescribeImageSize(int width, int height) {
 
 StatusOr<CameraCalibration> ScaleCalibrationToVideo(const CameraCalibration& calibration,
                                                     int video_width, int video_height) {
-  std::string why;
-  if (!calibration.Check(&why)) return InvalidArgumentError("bad calibration: " + why);
+  if (const Status invalid = calibration.Validate(); !invalid.ok()) {
+    return InvalidArgumentError("bad calibration: " + invalid.message());
+  }
   if (video_width <= 0 || video_height <= 0) {
     return InvalidArgumentError("video size " + std::to_string(video_width) + "x" +
                                 std::to_string(video_height) + " is not positive");

@@ -39,7 +39,7 @@ struct CameraCalibration {
   // True when the model is known, the size positive, the focal lengths
   // positive and finite, the principal point inside the image and the
   // distortion the right length and finite. Otherwise `why` says which.
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // One camera model of any of the supported kinds, for code that should not

@@ -35,9 +35,9 @@ CameraCalibration EurocCalibration() {
 }
 
 std::string WhyInvalid(const CameraCalibration& calibration) {
-  std::string why;
-  EXPECT_FALSE(calibration.Check(&why));
-  return why;
+  const Status status = calibration.Validate();
+  EXPECT_EQ(status.code(), StatusCode::kInvalidArgument);
+  return status.message();
 }
 
 TEST(CameraModelTypeTest, ParsesNamesAndAliases) {
@@ -53,12 +53,11 @@ TEST(CameraModelTypeTest, ParsesNamesAndAliases) {
 }
 
 TEST(CameraCalibrationTest, AcceptsRealCalibrations) {
-  std::string why;
-  EXPECT_TRUE(MaxCalibration().Check(&why)) << why;
-  EXPECT_TRUE(EurocCalibration().Check(&why)) << why;
+  EXPECT_TRUE(MaxCalibration().Validate().ok()) << MaxCalibration().Validate().message();
+  EXPECT_TRUE(EurocCalibration().Validate().ok()) << EurocCalibration().Validate().message();
   CameraCalibration five = EurocCalibration();
   five.distortion.push_back(0.001);
-  EXPECT_TRUE(five.Check(&why)) << why;
+  EXPECT_TRUE(five.Validate().ok()) << five.Validate().message();
 }
 
 TEST(CameraCalibrationTest, RejectsEachKindOfMistake) {

@@ -31,22 +31,21 @@ double EdgeTangent(const CameraModel& source, const Eigen::Vector2d& principal_p
 
 }  // namespace
 
-bool UndistortOptions::Check(std::string* why) const {
+Status UndistortOptions::Validate() const {
   if (working_width < 8 || working_width > 16384) {
-    if (why != nullptr) *why = "working_width must be in [8, 16384] pixels";
-    return false;
+    return InvalidArgumentError("working_width must be in [8, 16384] pixels");
   }
   if (!(max_horizontal_fov_deg > 1.0 && max_horizontal_fov_deg < 179.0)) {
-    if (why != nullptr) *why = "max_horizontal_fov_deg must be in (1, 179) degrees";
-    return false;
+    return InvalidArgumentError("max_horizontal_fov_deg must be in (1, 179) degrees");
   }
-  return true;
+  return Status::Ok();
 }
 
 StatusOr<Undistorter> Undistorter::Create(const CameraModel& source,
                                           const UndistortOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("undistortion options: " + why);
+  if (const Status invalid = options.Validate(); !invalid.ok()) {
+    return InvalidArgumentError("undistortion options: " + invalid.message());
+  }
 
   const int width = std::min(options.working_width, source.width());
   const int height = std::max(1, static_cast<int>(std::lround(static_cast<double>(width) *

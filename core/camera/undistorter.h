@@ -21,7 +21,7 @@ struct UndistortOptions {
   // the blurry, magnified edge; the centre keeps its resolution instead.
   double max_horizontal_fov_deg = 100.0;
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // Resamples images of a source camera into a pinhole "working" camera with

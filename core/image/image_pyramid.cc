@@ -54,12 +54,9 @@ cv::Mat HalfSize(const cv::Mat& image) {
 
 }  // namespace
 
-bool ImagePyramidOptions::Check(std::string* why) const {
-  if (levels < 1 || levels > 10) {
-    *why = "pyramid levels must be 1 to 10";
-    return false;
-  }
-  return true;
+Status ImagePyramidOptions::Validate() const {
+  if (levels < 1 || levels > 10) return InvalidArgumentError("pyramid levels must be 1 to 10");
+  return Status::Ok();
 }
 
 PinholeCamera ImagePyramid::CameraAtLevel(const PinholeCamera& camera, int level) {

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "core/base/status.h"
 #include "core/camera/pinhole_camera.h"
 
 namespace ego {
@@ -20,7 +21,7 @@ struct ImageLevel {
 
 struct ImagePyramidOptions {
   int levels = 5;  // Number of levels; level l has size ceil(size / 2^l).
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // A coarse-to-fine pyramid of a working image. Level 0 is the image itself;

@@ -26,31 +26,33 @@ double InverseVariance(double sigma_deg) { return 1.0 / (sigma_deg * sigma_deg);
 
 }  // namespace
 
-bool LoopClosureOptions::Check(std::string* why) const {
-  if (!(window_s > 0.0) || !(min_loop_gap_s >= 0.0) || min_loop_gap_s >= window_s ||
-      !(averaging_window_s >= window_s)) {
-    *why =
-        "loop closure: the loop window must be positive and longer than the loop gap, the "
-        "averaging window at least the loop window";
-    return false;
-  }
-  if (!(max_view_angle_deg > 0.0) || !(max_histogram_kl > 0.0) || max_loop_candidates < 0) {
-    *why = "loop closure: view angle and histogram distance must be positive, candidates >= 0";
-    return false;
-  }
-  if (!(max_disagreement_deg > 0.0) || !(odometry_sigma_deg >= 0.0) ||
-      !(odometry_sigma_per_deg >= 0.0) || !(fast_turn_sigma_per_deg >= 0.0) ||
-      !(fast_turn_deg_per_s > 0.0) || !(min_2d_sigma_deg > 0.0) || !(direct_loop_sigma_deg > 0.0) ||
-      !(direct_loop_sigma_per_deg >= 0.0) || !(max_loop_sigmas > 0.0) ||
-      !(min_chain_to_loop_variance >= 0.0) || !(floor_prior_sigma_deg > 0.0) ||
-      !(edges_prior_sigma_deg > 0.0) || !(prior_offset_sigma_deg > 0.0) ||
-      !(gauge_sigma_deg >= 0.0)) {
-    *why =
-        "loop closure: disagreement, loop, prior and 2D sigmas must be positive, odometry "
-        "and gauge sigmas and the variance ratio >= 0";
-    return false;
-  }
-  return pairwise.Check(why) && averaging.Check(why);
+Status LoopClosureOptions::Validate() const {
+  const auto fail = [](const char* message) {
+    return InvalidArgumentError(std::string("loop closure: ") + message);
+  };
+  if (!(window_s > 0.0)) return fail("window_s must be > 0");
+  if (!(min_loop_gap_s >= 0.0)) return fail("min_loop_gap_s must be >= 0");
+  if (min_loop_gap_s >= window_s) return fail("min_loop_gap_s must be below window_s");
+  if (!(averaging_window_s >= window_s)) return fail("averaging_window_s must be >= window_s");
+  if (!(max_view_angle_deg > 0.0)) return fail("max_view_angle_deg must be > 0");
+  if (!(max_histogram_kl > 0.0)) return fail("max_histogram_kl must be > 0");
+  if (max_loop_candidates < 0) return fail("max_loop_candidates must be >= 0");
+  if (!(max_disagreement_deg > 0.0)) return fail("max_disagreement_deg must be > 0");
+  if (!(odometry_sigma_deg >= 0.0)) return fail("odometry_sigma_deg must be >= 0");
+  if (!(odometry_sigma_per_deg >= 0.0)) return fail("odometry_sigma_per_deg must be >= 0");
+  if (!(fast_turn_sigma_per_deg >= 0.0)) return fail("fast_turn_sigma_per_deg must be >= 0");
+  if (!(fast_turn_deg_per_s > 0.0)) return fail("fast_turn_deg_per_s must be > 0");
+  if (!(min_2d_sigma_deg > 0.0)) return fail("min_2d_sigma_deg must be > 0");
+  if (!(direct_loop_sigma_deg > 0.0)) return fail("direct_loop_sigma_deg must be > 0");
+  if (!(direct_loop_sigma_per_deg >= 0.0)) return fail("direct_loop_sigma_per_deg must be >= 0");
+  if (!(max_loop_sigmas > 0.0)) return fail("max_loop_sigmas must be > 0");
+  if (!(min_chain_to_loop_variance >= 0.0)) return fail("min_chain_to_loop_variance must be >= 0");
+  if (!(floor_prior_sigma_deg > 0.0)) return fail("floor_prior_sigma_deg must be > 0");
+  if (!(edges_prior_sigma_deg > 0.0)) return fail("edges_prior_sigma_deg must be > 0");
+  if (!(prior_offset_sigma_deg > 0.0)) return fail("prior_offset_sigma_deg must be > 0");
+  if (!(gauge_sigma_deg >= 0.0)) return fail("gauge_sigma_deg must be >= 0");
+  EGO_RETURN_IF_ERROR(pairwise.Validate());
+  return averaging.Validate();
 }
 
 LocalLoopCloser::LocalLoopCloser(const LoopClosureOptions& options, const PinholeCamera& camera)

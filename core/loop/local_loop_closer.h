@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/status.h"
 #include "core/camera/pinhole_camera.h"
 #include "core/geometry/so3.h"
 #include "core/image/histogram.h"
@@ -145,7 +146,7 @@ struct LoopClosureOptions {
   PairwiseRotationOptions pairwise;
   RotationAveragingOptions averaging;
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 struct LoopClosureStats {

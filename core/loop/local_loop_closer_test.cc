@@ -117,27 +117,31 @@ SweepResult RunSweep(LoopClosureOptions options, bool exact_loops = false) {
 }
 
 TEST(LocalLoopCloser, OptionsCheck) {
-  std::string why;
-  EXPECT_TRUE(LoopClosureOptions().Check(&why)) << why;
+  EXPECT_TRUE(LoopClosureOptions().Validate().ok()) << LoopClosureOptions().Validate().message();
   LoopClosureOptions options;
   options.window_s = 1.0;
   options.min_loop_gap_s = 2.0;
-  EXPECT_FALSE(options.Check(&why));
-  EXPECT_FALSE(why.empty());
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_FALSE(options.Validate().message().empty());
   options = LoopClosureOptions();
   options.max_view_angle_deg = 0.0;
-  EXPECT_FALSE(options.Check(&why));
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
   options = LoopClosureOptions();
   options.prior_offset_sigma_deg = 0.0;
-  EXPECT_FALSE(options.Check(&why));
-  EXPECT_NE(why.find("prior and 2D sigmas must be positive"), std::string::npos) << why;
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(options.Validate().message().find("prior_offset_sigma_deg must be > 0"),
+            std::string::npos)
+      << options.Validate().message();
   options = LoopClosureOptions();
   options.averaging_window_s = options.window_s - 1.0;
-  EXPECT_FALSE(options.Check(&why));
-  EXPECT_NE(why.find("averaging window at least the loop window"), std::string::npos) << why;
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(options.Validate().message().find("averaging_window_s must be >= window_s"),
+            std::string::npos)
+      << options.Validate().message();
   options = LoopClosureOptions();
   options.gauge_sigma_deg = -0.1;
-  EXPECT_FALSE(options.Check(&why));
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(options.Validate().message().find("gauge_sigma_deg"), std::string::npos);
 }
 
 TEST(LocalLoopCloser, ASweepBackClosesLoopsAndRemovesTheDrift) {

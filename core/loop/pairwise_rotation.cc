@@ -305,44 +305,46 @@ std::vector<Match> MatchFeatures(const PairwiseFeatures& a, const PairwiseFeatur
 
 }  // namespace
 
-bool PairwiseRotationOptions::Check(std::string* why) const {
-  auto fail = [why](const char* message) {
-    if (why) *why = message;
-    return false;
-  };
-  if (max_features < 10) return fail("max_features must be >= 10");
-  if (pyramid_levels < 1) return fail("pyramid_levels must be >= 1");
-  if (!(pyramid_scale > 1.0)) return fail("pyramid_scale must be > 1");
-  if (fast_threshold < 1) return fail("fast_threshold must be >= 1");
-  if (!(max_ratio > 0.0 && max_ratio <= 1.0)) return fail("max_ratio must be in (0, 1]");
-  if (max_descriptor_distance < 1) return fail("max_descriptor_distance must be >= 1");
-  if (!(ransac_threshold_px > 0.0)) return fail("ransac_threshold_px must be positive");
+Status PairwiseRotationOptions::Validate() const {
+  if (max_features < 10) return InvalidArgumentError("max_features must be >= 10");
+  if (pyramid_levels < 1) return InvalidArgumentError("pyramid_levels must be >= 1");
+  if (!(pyramid_scale > 1.0)) return InvalidArgumentError("pyramid_scale must be > 1");
+  if (fast_threshold < 1) return InvalidArgumentError("fast_threshold must be >= 1");
+  if (!(max_ratio > 0.0 && max_ratio <= 1.0))
+    return InvalidArgumentError("max_ratio must be in (0, 1]");
+  if (max_descriptor_distance < 1)
+    return InvalidArgumentError("max_descriptor_distance must be >= 1");
+  if (!(ransac_threshold_px > 0.0))
+    return InvalidArgumentError("ransac_threshold_px must be positive");
   if (!(ransac_confidence > 0.0 && ransac_confidence < 1.0)) {
-    return fail("ransac_confidence must be in (0, 1)");
+    return InvalidArgumentError("ransac_confidence must be in (0, 1)");
   }
-  if (max_ransac_iterations < 1) return fail("max_ransac_iterations must be >= 1");
+  if (max_ransac_iterations < 1) return InvalidArgumentError("max_ransac_iterations must be >= 1");
   if (max_rotation_ransac_iterations < 1) {
-    return fail("max_rotation_ransac_iterations must be >= 1");
+    return InvalidArgumentError("max_rotation_ransac_iterations must be >= 1");
   }
   if (!(min_rotation_inlier_ratio > 0.0 && min_rotation_inlier_ratio <= 1.0)) {
-    return fail("min_rotation_inlier_ratio must be in (0, 1]");
+    return InvalidArgumentError("min_rotation_inlier_ratio must be in (0, 1]");
   }
-  if (refine_iterations < 0) return fail("refine_iterations must be >= 0");
-  if (min_inliers < 6) return fail("min_inliers must be >= 6 (the five-point model needs them)");
-  if (min_matches < min_inliers) return fail("min_matches must be >= min_inliers");
-  return true;
+  if (refine_iterations < 0) return InvalidArgumentError("refine_iterations must be >= 0");
+  if (min_inliers < 6)
+    return InvalidArgumentError("min_inliers must be >= 6 (the five-point model needs them)");
+  if (min_matches < min_inliers) return InvalidArgumentError("min_matches must be >= min_inliers");
+  return Status::Ok();
 }
 
-bool RotationCheckOptions::Check(std::string* why) const {
-  if (!(max_disagreement_deg > 0.0) || min_inliers < 5 || !(max_sigma_deg > 0.0) ||
-      !(min_disagreement_sigmas >= 0.0) || !(max_checked_inlier_ratio >= 0.0) ||
-      !(max_posed_inlier_ratio >= 0.0) || min_posed_inliers < 0) {
-    *why =
-        "rotation check: a positive disagreement, at least 5 inliers, a positive sigma, sigmas "
-        ">= 0, inlier ratios and counts >= 0";
-    return false;
-  }
-  return pairwise.Check(why);
+Status RotationCheckOptions::Validate() const {
+  const auto fail = [](const char* message) {
+    return InvalidArgumentError(std::string("rotation check: ") + message);
+  };
+  if (!(max_disagreement_deg > 0.0)) return fail("max_disagreement_deg must be > 0");
+  if (min_inliers < 5) return fail("min_inliers must be >= 5");
+  if (!(max_sigma_deg > 0.0)) return fail("max_sigma_deg must be > 0");
+  if (!(min_disagreement_sigmas >= 0.0)) return fail("min_disagreement_sigmas must be >= 0");
+  if (!(max_checked_inlier_ratio >= 0.0)) return fail("max_checked_inlier_ratio must be >= 0");
+  if (!(max_posed_inlier_ratio >= 0.0)) return fail("max_posed_inlier_ratio must be >= 0");
+  if (min_posed_inliers < 0) return fail("min_posed_inliers must be >= 0");
+  return pairwise.Validate();
 }
 
 namespace {
@@ -457,8 +459,9 @@ StatusOr<PairwiseRotation> EstimatePairwiseRotation(const PairwiseFeatures& a,
                                                     const PairwiseFeatures& b,
                                                     const PinholeCamera& camera,
                                                     const PairwiseRotationOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("pairwise rotation options: " + why);
+  if (const Status invalid = options.Validate(); !invalid.ok()) {
+    return InvalidArgumentError("pairwise rotation options: " + invalid.message());
+  }
   const std::vector<Match> matches = MatchFeatures(a, b, camera, options);
   const int n = static_cast<int>(matches.size());
   if (n < options.min_matches) {
@@ -508,8 +511,9 @@ StatusOr<PairwiseRotation> EstimatePairwiseRotation(const PairwiseFeatures& a,
 StatusOr<PairwiseRotation> EstimatePairwiseRotation(const cv::Mat& gray_a, const cv::Mat& gray_b,
                                                     const PinholeCamera& camera,
                                                     const PairwiseRotationOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("pairwise rotation options: " + why);
+  if (const Status invalid = options.Validate(); !invalid.ok()) {
+    return InvalidArgumentError("pairwise rotation options: " + invalid.message());
+  }
   for (const cv::Mat* image : {&gray_a, &gray_b}) {
     if (image->type() != CV_8UC1 || image->cols != camera.width() ||
         image->rows != camera.height()) {

@@ -76,7 +76,7 @@ struct PairwiseRotationOptions {
   int refine_iterations = 8;  // Gauss-Newton steps on the inliers at most.
   int min_matches = 25;       // Fewer matches than this: an error.
   int min_inliers = 20;       // Fewer inliers of the chosen model: an error.
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 struct PairwiseRotation {
@@ -172,7 +172,7 @@ struct RotationCheckOptions {
     options.fast_threshold = 10;
     return options;
   }();
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 struct RotationCheck {

@@ -135,9 +135,8 @@ TEST(PairwiseRotation, ErrorsInsteadOfGarbage) {
 
   PairwiseRotationOptions options;
   options.ransac_threshold_px = 0.0;
-  std::string why;
-  EXPECT_FALSE(options.Check(&why));
-  EXPECT_NE(why.find("ransac_threshold_px"), std::string::npos);
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(options.Validate().message().find("ransac_threshold_px"), std::string::npos);
   result = EstimatePairwiseRotation(textured, textured, camera, options);
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.status().code(), StatusCode::kInvalidArgument);
@@ -202,8 +201,7 @@ TEST(CheckRotation, ReplacesATrackedRotationThatTurnedAway) {
   const SE3d world_from_b(world_from_a.rotation() * AxisAngle(12.0, {0.2, 1.0, 0.0}),
                           world_from_a.translation() + Eigen::Vector3d(0.35, 0.05, 0.2));
   const RotationCheckOptions options;
-  std::string why;
-  ASSERT_TRUE(options.Check(&why)) << why;
+  ASSERT_TRUE(options.Validate().ok()) << options.Validate().message();
   const PairwiseFeatures a = ExtractPairwiseFeatures(RenderRoom(camera, world_from_a), {});
   const PairwiseFeatures b = ExtractPairwiseFeatures(RenderRoom(camera, world_from_b), {});
   const SO3d truth = BFromA(world_from_a.rotation(), world_from_b.rotation());
@@ -290,17 +288,17 @@ TEST(CheckRotation, ReplacesATrackedRotationThatTurnedAway) {
 
   RotationCheckOptions invalid = options;
   invalid.min_inliers = 0;
-  EXPECT_FALSE(invalid.Check(&why));
-  EXPECT_NE(why.find("rotation check"), std::string::npos);
+  EXPECT_EQ(invalid.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(invalid.Validate().message().find("rotation check"), std::string::npos);
   invalid = options;
   invalid.min_disagreement_sigmas = -1.0;
-  EXPECT_FALSE(invalid.Check(&why));
+  EXPECT_EQ(invalid.Validate().code(), StatusCode::kInvalidArgument);
   invalid = options;
   invalid.max_posed_inlier_ratio = -0.5;
-  EXPECT_FALSE(invalid.Check(&why));
+  EXPECT_EQ(invalid.Validate().code(), StatusCode::kInvalidArgument);
   invalid = options;
   invalid.min_posed_inliers = -1;
-  EXPECT_FALSE(invalid.Check(&why));
+  EXPECT_EQ(invalid.Validate().code(), StatusCode::kInvalidArgument);
 }
 
 }  // namespace

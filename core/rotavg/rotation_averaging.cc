@@ -340,28 +340,24 @@ int ReseatCameras(const std::vector<RelativeRotation>& edges, const std::vector<
 
 }  // namespace
 
-bool RotationAveragingOptions::Check(std::string* why) const {
-  auto fail = [why](const char* message) {
-    if (why) *why = message;
-    return false;
-  };
-  if (max_l1_iterations < 0) return fail("max_l1_iterations must be >= 0");
-  if (max_irls_iterations < 0) return fail("max_irls_iterations must be >= 0");
+Status RotationAveragingOptions::Validate() const {
+  if (max_l1_iterations < 0) return InvalidArgumentError("max_l1_iterations must be >= 0");
+  if (max_irls_iterations < 0) return InvalidArgumentError("max_irls_iterations must be >= 0");
   if (!(robust_sigma_deg > 0.0) || !std::isfinite(robust_sigma_deg)) {
-    return fail("robust_sigma_deg must be positive");
+    return InvalidArgumentError("robust_sigma_deg must be positive");
   }
   if (!(l1_epsilon_deg > 0.0) || !std::isfinite(l1_epsilon_deg)) {
-    return fail("l1_epsilon_deg must be positive");
+    return InvalidArgumentError("l1_epsilon_deg must be positive");
   }
   if (!(tolerance_deg > 0.0) || !std::isfinite(tolerance_deg)) {
-    return fail("tolerance_deg must be positive");
+    return InvalidArgumentError("tolerance_deg must be positive");
   }
-  if (gauge < 0) return fail("gauge must be a camera index (>= 0)");
-  if (max_reseat_rounds < 0) return fail("max_reseat_rounds must be >= 0");
+  if (gauge < 0) return InvalidArgumentError("gauge must be a camera index (>= 0)");
+  if (max_reseat_rounds < 0) return InvalidArgumentError("max_reseat_rounds must be >= 0");
   if (!(prior_offset_weight > 0.0) || !std::isfinite(prior_offset_weight)) {
-    return fail("prior_offset_weight must be positive");
+    return InvalidArgumentError("prior_offset_weight must be positive");
   }
-  return true;
+  return Status::Ok();
 }
 
 std::string RotationAveragingSummary::BriefReport() const {
@@ -518,8 +514,9 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
                                                    const std::vector<SO3d>& initial_cam_from_world,
                                                    const RotationAveragingOptions& options) {
   const auto start_time = std::chrono::steady_clock::now();
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("rotation averaging options: " + why);
+  if (const Status invalid = options.Validate(); !invalid.ok()) {
+    return InvalidArgumentError("rotation averaging options: " + invalid.message());
+  }
 
   RotationAveragingResult result;
   if (initial_cam_from_world.empty()) {

@@ -118,7 +118,7 @@ struct RotationAveragingOptions {
   // of RotationPrior::weight (> 0).
   double prior_offset_weight = 1.0;
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // An edge counts as an outlier when its final residual exceeds

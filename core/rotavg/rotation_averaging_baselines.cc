@@ -108,24 +108,23 @@ CeresRotationAveragingOptions::CeresRotationAveragingOptions() {
   solver.logging_type = ceres::SILENT;
 }
 
-bool CeresRotationAveragingOptions::Check(std::string* why) const {
+Status CeresRotationAveragingOptions::Validate() const {
   if (!(loss_scale_deg > 0.0) || !std::isfinite(loss_scale_deg)) {
-    if (why) *why = "loss_scale_deg must be positive";
-    return false;
+    return InvalidArgumentError("loss_scale_deg must be positive");
   }
-  if (gauge < 0) {
-    if (why) *why = "gauge must be >= 0";
-    return false;
-  }
-  return solver.IsValid(why);
+  if (gauge < 0) return InvalidArgumentError("gauge must be >= 0");
+  std::string why;
+  if (!solver.IsValid(&why)) return InvalidArgumentError("solver: " + why);
+  return Status::Ok();
 }
 
 StatusOr<CeresRotationAveragingResult> CeresRobustRotations(
     const std::vector<RelativeRotation>& edges, const std::vector<SO3d>& initial_cam_from_world,
     const CeresRotationAveragingOptions& options) {
   const auto start_time = std::chrono::steady_clock::now();
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("ceres rotation averaging: " + why);
+  if (const Status invalid = options.Validate(); !invalid.ok()) {
+    return InvalidArgumentError("ceres rotation averaging: " + invalid.message());
+  }
   const int num_cameras = static_cast<int>(initial_cam_from_world.size());
   EGO_RETURN_IF_ERROR(CheckViewGraph(edges, num_cameras, options.gauge));
 
@@ -158,26 +157,24 @@ StatusOr<CeresRotationAveragingResult> CeresRobustRotations(
   return result;
 }
 
-bool SyntheticViewGraphOptions::Check(std::string* why) const {
-  auto fail = [why](const char* message) {
-    if (why) *why = message;
-    return false;
-  };
-  if (num_cameras < 2) return fail("num_cameras must be >= 2");
-  if (min_neighbours < 0 || max_neighbours < min_neighbours) {
-    return fail("need 0 <= min_neighbours <= max_neighbours");
+Status SyntheticViewGraphOptions::Validate() const {
+  if (num_cameras < 2) return InvalidArgumentError("num_cameras must be >= 2");
+  if (min_neighbours < 0) return InvalidArgumentError("min_neighbours must be >= 0");
+  if (max_neighbours < min_neighbours) {
+    return InvalidArgumentError("max_neighbours must be >= min_neighbours");
   }
-  if (window < 1) return fail("window must be >= 1");
-  if (!(noise_deg >= 0.0)) return fail("noise_deg must be >= 0");
+  if (window < 1) return InvalidArgumentError("window must be >= 1");
+  if (!(noise_deg >= 0.0)) return InvalidArgumentError("noise_deg must be >= 0");
   if (!(outlier_fraction >= 0.0 && outlier_fraction <= 1.0)) {
-    return fail("outlier_fraction must be in [0, 1]");
+    return InvalidArgumentError("outlier_fraction must be in [0, 1]");
   }
-  return true;
+  return Status::Ok();
 }
 
 StatusOr<SyntheticViewGraph> MakeSyntheticViewGraph(const SyntheticViewGraphOptions& options) {
-  std::string why;
-  if (!options.Check(&why)) return InvalidArgumentError("synthetic view graph: " + why);
+  if (const Status invalid = options.Validate(); !invalid.ok()) {
+    return InvalidArgumentError("synthetic view graph: " + invalid.message());
+  }
   std::mt19937 rng(options.seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);

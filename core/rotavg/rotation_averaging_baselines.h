@@ -41,7 +41,7 @@ struct CeresRotationAveragingOptions {
   // constructor); change any field.
   ceres::Solver::Options solver;
   CeresRotationAveragingOptions();
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 struct CeresRotationAveragingResult {
@@ -74,7 +74,7 @@ struct SyntheticViewGraphOptions {
   double noise_deg = 2.0;         // RMS angle of the edge noise [deg].
   double outlier_fraction = 0.0;  // Edges replaced by random rotations, in [0, 1].
   uint32_t seed = 1;
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 struct SyntheticViewGraph {

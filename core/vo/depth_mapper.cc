@@ -18,7 +18,7 @@ namespace {
 // Pixels this close to the border never carry a hypothesis: the central
 // differences and the stereo descriptor need room around them.
 constexpr int kBorder = 3;
-// Longest epipolar walk in samples (Check() keeps the options within it).
+// Longest epipolar walk in samples (Validate() keeps the options within it).
 constexpr int kMaxSearchSamples = 240;
 // A projected point must lie this far in front of the camera [map units of
 // the homogeneous pixel, i.e. z times the inverse depth].
@@ -590,11 +590,8 @@ void Smooth(const DepthMapperOptions& options, bool remove_occlusions, DepthMap*
 
 }  // namespace
 
-bool DepthMapperOptions::Check(std::string* why) const {
-  auto fail = [why](const char* message) {
-    if (why != nullptr) *why = message;
-    return false;
-  };
+Status DepthMapperOptions::Validate() const {
+  const auto fail = [](const char* message) { return InvalidArgumentError(message); };
   if (!(min_gradient >= 0.0f)) return fail("min_gradient must be >= 0");
   if (!(min_epipolar_gradient >= 0.0f)) return fail("min_epipolar_gradient must be >= 0");
   if (!(min_epipolar_cos >= 0.0f && min_epipolar_cos <= 1.0f)) {
@@ -604,40 +601,41 @@ bool DepthMapperOptions::Check(std::string* why) const {
   if (!(sample_step_px >= 0.25f && sample_step_px <= 4.0f)) {
     return fail("sample_step_px must be in [0.25, 4]");
   }
-  if (!(min_search_px > 0.0f && max_search_px >= min_search_px)) {
-    return fail("need 0 < min_search_px <= max_search_px");
-  }
+  if (!(min_search_px > 0.0f)) return fail("min_search_px must be > 0");
+  if (!(max_search_px >= min_search_px)) return fail("max_search_px must be >= min_search_px");
   if ((max_search_px + min_search_px) / sample_step_px + 4.0f >
       static_cast<float>(kMaxSearchSamples)) {
     return fail("max_search_px / sample_step_px is too large");
   }
   if (!(search_sigmas > 0.0f)) return fail("search_sigmas must be > 0");
-  if (!(max_ssd > 0.0f && ssd_per_gradient >= 0.0f)) return fail("max_ssd must be > 0");
+  if (!(max_ssd > 0.0f)) return fail("max_ssd must be > 0");
+  if (!(ssd_per_gradient >= 0.0f)) return fail("ssd_per_gradient must be >= 0");
   if (!(second_best_ratio >= 1.0f)) return fail("second_best_ratio must be >= 1");
   if (!(min_depth > 0.0f)) return fail("min_depth must be > 0");
-  if (!(min_rescale > 0.0f && max_rescale > min_rescale)) {
-    return fail("need 0 < min_rescale < max_rescale");
-  }
+  if (!(min_rescale > 0.0f)) return fail("min_rescale must be > 0");
+  if (!(max_rescale > min_rescale)) return fail("max_rescale must be above min_rescale");
   if (!(image_noise_sigma > 0.0f)) return fail("image_noise_sigma must be > 0");
   if (!(epipolar_line_sigma_px >= 0.0f)) return fail("epipolar_line_sigma_px must be >= 0");
   if (!(max_variance > 0.0f)) return fail("max_variance must be > 0");
   if (!(consistency_sigmas > 0.0f)) return fail("consistency_sigmas must be > 0");
-  if (!(success_variance_factor >= 1.0f && failure_variance_factor >= 1.0f)) {
-    return fail("variance factors must be >= 1");
-  }
-  if (validity_initial_observe < 0 || validity_increment < 0 || validity_decrement < 0 ||
-      validity_max < 0 || validity_max_per_gradient < 0.0f || random_validity < 0 ||
-      points_validity < 0) {
-    return fail("validity counters must be >= 0");
-  }
+  if (!(success_variance_factor >= 1.0f)) return fail("success_variance_factor must be >= 1");
+  if (!(failure_variance_factor >= 1.0f)) return fail("failure_variance_factor must be >= 1");
+  if (validity_initial_observe < 0) return fail("validity_initial_observe must be >= 0");
+  if (validity_increment < 0) return fail("validity_increment must be >= 0");
+  if (validity_decrement < 0) return fail("validity_decrement must be >= 0");
+  if (validity_max < 0) return fail("validity_max must be >= 0");
+  if (validity_max_per_gradient < 0.0f) return fail("validity_max_per_gradient must be >= 0");
+  if (random_validity < 0) return fail("random_validity must be >= 0");
+  if (points_validity < 0) return fail("points_validity must be >= 0");
   if (validity_max + validity_max_per_gradient * 400.0f > 30000.0f) {
-    return fail("validity cap overflows int16");
+    return fail("validity_max + 400 validity_max_per_gradient overflows int16");
   }
   if (blacklist_threshold > 0 || blacklist_threshold < -100) {
     return fail("blacklist_threshold must be in [-100, 0]");
   }
-  if (!(converged_search_px >= 0.0f) || converged_skip_updates < 0 || converged_skip_updates > 80) {
-    return fail("need converged_search_px >= 0 and converged_skip_updates in [0, 80]");
+  if (!(converged_search_px >= 0.0f)) return fail("converged_search_px must be >= 0");
+  if (converged_skip_updates < 0 || converged_skip_updates > 80) {
+    return fail("converged_skip_updates must be in [0, 80]");
   }
   if (regularize_radius < 1 || regularize_radius > kBorder) {
     return fail("regularize_radius must be in [1, 3]");
@@ -650,7 +648,7 @@ bool DepthMapperOptions::Check(std::string* why) const {
     return fail("random_variance must be in (0, max_variance]");
   }
   if (!(fill_variance > 0.0f) || !std::isfinite(fill_variance)) {
-    return fail("fill_variance must be positive");
+    return fail("fill_variance must be positive and finite");
   }
   if (points_spread_radius_px < 0 || points_spread_radius_px > 50) {
     return fail("points_spread_radius_px must be in [0, 50]");
@@ -658,11 +656,14 @@ bool DepthMapperOptions::Check(std::string* why) const {
   if (!(points_relative_sigma > 0.0f)) return fail("points_relative_sigma must be > 0");
   if (!(min_baseline >= 0.0f)) return fail("min_baseline must be >= 0");
   if (!(propagation_relative_sigma >= 0.0f)) return fail("propagation_relative_sigma must be >= 0");
-  if (!(propagation_max_intensity_diff >= 0.0f && propagation_diff_per_gradient >= 0.0f)) {
-    return fail("propagation intensity thresholds must be >= 0");
+  if (!(propagation_max_intensity_diff >= 0.0f)) {
+    return fail("propagation_max_intensity_diff must be >= 0");
+  }
+  if (!(propagation_diff_per_gradient >= 0.0f)) {
+    return fail("propagation_diff_per_gradient must be >= 0");
   }
   if (num_threads < 1 || num_threads > 64) return fail("num_threads must be in [1, 64]");
-  return true;
+  return Status::Ok();
 }
 
 std::string UpdateStats::BriefReport() const {
@@ -675,8 +676,7 @@ std::string UpdateStats::BriefReport() const {
 }
 
 DepthMapper::DepthMapper(const DepthMapperOptions& options) : options_(options) {
-  [[maybe_unused]] std::string why;
-  assert(options_.Check(&why) && "invalid DepthMapperOptions");
+  assert(options_.Validate().ok() && "invalid DepthMapperOptions");
 }
 
 void DepthMapper::InitializeRandom(Keyframe* keyframe, uint64_t seed) const {

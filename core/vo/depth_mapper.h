@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/status.h"
 #include "core/geometry/se3.h"
 #include "core/image/image_pyramid.h"
 #include "core/vo/keyframe.h"
@@ -169,7 +170,7 @@ struct DepthMapperOptions {
   // depend on it (each pixel is written by one chunk from read-only input).
   int num_threads = 1;
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // What one Update did.

@@ -272,17 +272,16 @@ View* DepthMapperTest::keyframe_view_ = nullptr;
 
 TEST(DepthMapperOptionsTest, DefaultsAreValidAndBadValuesAreRejected) {
   DepthMapperOptions options;
-  std::string why;
-  EXPECT_TRUE(options.Check(&why)) << why;
+  EXPECT_TRUE(options.Validate().ok()) << options.Validate().message();
   options.max_variance = -1.0f;
-  EXPECT_FALSE(options.Check(&why));
-  EXPECT_FALSE(why.empty());
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_FALSE(options.Validate().message().empty());
   options = DepthMapperOptions();
   options.num_threads = 0;
-  EXPECT_FALSE(options.Check(&why));
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
   options = DepthMapperOptions();
   options.max_search_px = 1000.0f;
-  EXPECT_FALSE(options.Check(&why));
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
 }
 
 TEST_F(DepthMapperTest, RandomInitializationCoversGradientPixelsOnly) {

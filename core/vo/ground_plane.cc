@@ -9,29 +9,26 @@
 
 namespace ego {
 
-bool GroundPlaneOptions::Check(std::string* why) const {
-  const auto fail = [why](const char* message) {
-    if (why != nullptr) *why = message;
-    return false;
-  };
+Status GroundPlaneOptions::Validate() const {
   if (!(min_ray_below_deg >= 0.0 && min_ray_below_deg < 90.0)) {
-    return fail("ground min_ray_below_deg must be in [0, 90)");
+    return InvalidArgumentError("ground min_ray_below_deg must be in [0, 90)");
   }
-  if (!(max_relative_sigma > 0.0)) return fail("ground max_relative_sigma must be > 0");
+  if (!(max_relative_sigma > 0.0))
+    return InvalidArgumentError("ground max_relative_sigma must be > 0");
   if (!(max_normal_angle_deg > 0.0 && max_normal_angle_deg < 90.0)) {
-    return fail("ground max_normal_angle_deg must be in (0, 90)");
+    return InvalidArgumentError("ground max_normal_angle_deg must be in (0, 90)");
   }
   if (!(inlier_relative > 0.0 && inlier_relative < 1.0)) {
-    return fail("ground inlier_relative must be in (0, 1)");
+    return InvalidArgumentError("ground inlier_relative must be in (0, 1)");
   }
-  if (!(below_penalty >= 0.0)) return fail("ground below_penalty must be >= 0");
-  if (ransac_iterations < 1) return fail("ground ransac_iterations must be >= 1");
-  if (min_inliers < 3) return fail("ground min_inliers must be >= 3");
+  if (!(below_penalty >= 0.0)) return InvalidArgumentError("ground below_penalty must be >= 0");
+  if (ransac_iterations < 1) return InvalidArgumentError("ground ransac_iterations must be >= 1");
+  if (min_inliers < 3) return InvalidArgumentError("ground min_inliers must be >= 3");
   if (!(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0)) {
-    return fail("ground min_inlier_fraction must be in [0, 1]");
+    return InvalidArgumentError("ground min_inlier_fraction must be in [0, 1]");
   }
-  if (max_points < 3) return fail("ground max_points must be >= 3");
-  return true;
+  if (max_points < 3) return InvalidArgumentError("ground max_points must be >= 3");
+  return Status::Ok();
 }
 
 namespace {
@@ -166,20 +163,22 @@ SO3d FloorTiltCorrection(const Eigen::Vector3d& measured_down,
   return SO3d::Exp(gain * (angle - deadband_rad) * axis.normalized());
 }
 
-bool FloorTiltOptions::Check(std::string* why) const {
-  const auto fail = [why](const char* message) {
-    if (why != nullptr) *why = message;
-    return false;
-  };
-  if (reference_floors < 1 || confirm_floors < 1 || confirm_small < 1)
-    return fail("ground tilt: reference and confirm floors must be >= 1");
-  if (!(gain > 0.0 && gain <= 1.0)) return fail("ground tilt: gain must be in (0, 1]");
-  if (!(deadband_deg >= 0.0 && max_deg > deadband_deg))
-    return fail("ground tilt: a deadband >= 0 below the largest angle");
-  if (!(agree_deg > 0.0)) return fail("ground tilt: agree_deg must be > 0");
-  if (!(confirmed_max_deg >= 0.0 && confirmed_max_deg < 90.0))
-    return fail("ground tilt: confirmed_max_deg must be in [0, 90)");
-  return true;
+Status FloorTiltOptions::Validate() const {
+  if (reference_floors < 1)
+    return InvalidArgumentError("ground tilt: reference_floors must be >= 1");
+  if (confirm_floors < 1) return InvalidArgumentError("ground tilt: confirm_floors must be >= 1");
+  if (confirm_small < 1) return InvalidArgumentError("ground tilt: confirm_small must be >= 1");
+  if (!(gain > 0.0 && gain <= 1.0))
+    return InvalidArgumentError("ground tilt: gain must be in (0, 1]");
+  if (!(deadband_deg >= 0.0)) return InvalidArgumentError("ground tilt: deadband_deg must be >= 0");
+  if (!(max_deg > deadband_deg)) {
+    return InvalidArgumentError("ground tilt: max_deg must be above deadband_deg");
+  }
+  if (!(agree_deg > 0.0)) return InvalidArgumentError("ground tilt: agree_deg must be > 0");
+  if (!(confirmed_max_deg >= 0.0 && confirmed_max_deg < 90.0)) {
+    return InvalidArgumentError("ground tilt: confirmed_max_deg must be in [0, 90)");
+  }
+  return Status::Ok();
 }
 
 namespace {

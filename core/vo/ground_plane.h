@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "core/base/status.h"
 #include "core/camera/pinhole_camera.h"
 #include "core/geometry/so3.h"
 #include "core/vo/confirmation_gate.h"
@@ -45,7 +46,7 @@ struct GroundPlaneOptions {
   double min_inlier_fraction = 0.3;  // Of the candidate points [1].
   int max_points = 4000;             // Candidates subsampled to at most this.
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 struct GroundPlane {
@@ -88,7 +89,7 @@ struct FloorTiltOptions {
   double agree_deg = 2.0;           // Between consecutive ones [deg].
   double confirmed_max_deg = 30.0;  // Largest confirmed angle; 0: none [deg].
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // The tilt corrections of a sequence of keyframes from their floors: the

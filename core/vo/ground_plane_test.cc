@@ -187,18 +187,18 @@ TEST(GroundPlane, FloorTiltTrackerCorrectsAConfirmedLargeTilt) {
     for (int k = 0; k < 6; ++k) EXPECT_LT(AngleDeg(other.Update(DownTilted(off))), 1e-15);
     EXPECT_EQ(other.off_run(), 6);
   }
-  std::string why;
-  EXPECT_TRUE(options.Check(&why));
+  EXPECT_TRUE(options.Validate().ok()) << options.Validate().message();
   FloorTiltOptions bad = options;
   bad.agree_deg = 0.0;
-  EXPECT_FALSE(bad.Check(&why));
-  EXPECT_NE(why.find("agree"), std::string::npos);
+  EXPECT_EQ(bad.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(bad.Validate().message().find("agree"), std::string::npos);
   bad = options;
   bad.max_deg = 1.0;
-  EXPECT_FALSE(bad.Check(&why));
+  EXPECT_EQ(bad.Validate().code(), StatusCode::kInvalidArgument);
   bad = options;
   bad.confirm_small = 0;
-  EXPECT_FALSE(bad.Check(&why));
+  EXPECT_EQ(bad.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(bad.Validate().message().find("confirm_small"), std::string::npos);
 }
 
 TEST(GroundPlane, FloorTiltTrackerReportsEachFloorAsAMeasurement) {
@@ -227,11 +227,10 @@ TEST(GroundPlane, FloorTiltTrackerReportsEachFloorAsAMeasurement) {
 
 TEST(GroundPlane, OptionsAreChecked) {
   GroundPlaneOptions options;
-  std::string why;
-  EXPECT_TRUE(options.Check(&why));
+  EXPECT_TRUE(options.Validate().ok()) << options.Validate().message();
   options.max_normal_angle_deg = 95.0;
-  EXPECT_FALSE(options.Check(&why));
-  EXPECT_NE(why.find("max_normal_angle_deg"), std::string::npos);
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(options.Validate().message().find("max_normal_angle_deg"), std::string::npos);
 }
 
 }  // namespace

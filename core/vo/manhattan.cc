@@ -56,28 +56,33 @@ int NearestAxis(const Eigen::Matrix3d& frame, const Eigen::Vector3d& normal, dou
 
 }  // namespace
 
-bool ManhattanOptions::Check(std::string* why) const {
-  if (!(detect_scale > 0.0 && detect_scale <= 1.0) || !(min_length_px > 0.0) || max_lines < 3 ||
-      ransac_iterations < 1 || !(ransac_inlier_deg > 0.0) || !(inlier_deg > 0.0) ||
-      min_lines_per_axis < 2 || !(max_sigma_deg > 0.0)) {
-    *why =
-        "manhattan: detect scale in (0, 1], positive lengths, angles and sigma, at least 3 lines, "
-        "1 iteration and 2 lines an axis";
-    return false;
-  }
-  return true;
+Status ManhattanOptions::Validate() const {
+  const auto fail = [](const char* message) {
+    return InvalidArgumentError(std::string("manhattan: ") + message);
+  };
+  if (!(detect_scale > 0.0 && detect_scale <= 1.0)) return fail("detect_scale must be in (0, 1]");
+  if (!(min_length_px > 0.0)) return fail("min_length_px must be > 0");
+  if (max_lines < 3) return fail("max_lines must be >= 3");
+  if (ransac_iterations < 1) return fail("ransac_iterations must be >= 1");
+  if (!(ransac_inlier_deg > 0.0)) return fail("ransac_inlier_deg must be > 0");
+  if (!(inlier_deg > 0.0)) return fail("inlier_deg must be > 0");
+  if (min_lines_per_axis < 2) return fail("min_lines_per_axis must be >= 2");
+  if (!(max_sigma_deg > 0.0)) return fail("max_sigma_deg must be > 0");
+  return Status::Ok();
 }
 
-bool ManhattanCorrectionOptions::Check(std::string* why) const {
-  if (reference_keyframes < 1 || !(gain > 0.0 && gain <= 1.0) || !(deadband_deg >= 0.0) ||
-      !(max_deg > 0.0) || confirm_keyframes < 1 || !(agree_deg > 0.0) ||
-      !(confirmed_max_deg >= 0.0)) {
-    *why =
-        "manhattan correction: reference and confirm keyframes >= 1, gain in (0, 1], "
-        "non-negative angles";
-    return false;
-  }
-  return true;
+Status ManhattanCorrectionOptions::Validate() const {
+  const auto fail = [](const char* message) {
+    return InvalidArgumentError(std::string("manhattan correction: ") + message);
+  };
+  if (reference_keyframes < 1) return fail("reference_keyframes must be >= 1");
+  if (!(gain > 0.0 && gain <= 1.0)) return fail("gain must be in (0, 1]");
+  if (!(deadband_deg >= 0.0)) return fail("deadband_deg must be >= 0");
+  if (!(max_deg > 0.0)) return fail("max_deg must be > 0");
+  if (confirm_keyframes < 1) return fail("confirm_keyframes must be >= 1");
+  if (!(agree_deg > 0.0)) return fail("agree_deg must be > 0");
+  if (!(confirmed_max_deg >= 0.0)) return fail("confirmed_max_deg must be >= 0");
+  return Status::Ok();
 }
 
 std::vector<LineObservation> DetectLines(const cv::Mat& gray, const PinholeCamera& camera,

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/status.h"
 #include "core/camera/pinhole_camera.h"
 #include "core/geometry/so3.h"
 #include "core/vo/confirmation_gate.h"
@@ -53,7 +54,7 @@ struct ManhattanOptions {
   int min_lines_per_axis = 10;     // Two axes need this many edges each [lines].
   double max_sigma_deg = 0.3;      // Largest rotation uncertainty accepted [deg].
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // The straight edges of an 8-bit grey image of the working camera (LSD).
@@ -117,7 +118,7 @@ struct ManhattanCorrectionOptions {
   // whose edges agree on a frame 37 deg off (a building at an angle) [deg].
   double confirmed_max_deg = 20.0;
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // The rotation corrections of a sequence of keyframes from their Manhattan

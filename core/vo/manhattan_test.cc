@@ -247,5 +247,20 @@ TEST(Manhattan, AngleOffSaysHowFarAnEstimateIsFromTheEdgesAndChangesNothing) {
   EXPECT_EQ(tracker.off_run(), 1);
 }
 
+TEST(ManhattanOptionsTest, ValidateNamesTheBadField) {
+  EXPECT_TRUE(ManhattanOptions().Validate().ok());
+  EXPECT_TRUE(ManhattanCorrectionOptions().Validate().ok());
+  ManhattanOptions lines;
+  lines.min_lines_per_axis = 1;
+  EXPECT_EQ(lines.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(lines.Validate().message().find("min_lines_per_axis"), std::string::npos);
+  ManhattanCorrectionOptions correction;
+  correction.gain = 1.5;
+  EXPECT_NE(correction.Validate().message().find("gain"), std::string::npos);
+  correction = ManhattanCorrectionOptions();
+  correction.confirm_keyframes = 0;
+  EXPECT_NE(correction.Validate().message().find("confirm_keyframes"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ego

@@ -44,17 +44,19 @@ std::vector<Sample> SelectPixels(const ImageLevel& level, const RotationAlignerO
 
 }  // namespace
 
-bool RotationAlignerOptions::Check(std::string* why) const {
-  if (coarsest_level < finest_level || finest_level < 0) {
-    *why = "rotation aligner: coarsest level must be at or above the finest, which is >= 0";
-    return false;
-  }
-  if (max_points_per_level < 10 || max_iterations < 1 || min_points < 6 ||
-      !(huber_threshold > 0.0) || !(max_residual_rms > 0.0) || !(min_gradient >= 0.0f)) {
-    *why = "rotation aligner: points, iterations and thresholds must be positive";
-    return false;
-  }
-  return true;
+Status RotationAlignerOptions::Validate() const {
+  const auto fail = [](const char* message) {
+    return InvalidArgumentError(std::string("rotation aligner: ") + message);
+  };
+  if (finest_level < 0) return fail("finest_level must be >= 0");
+  if (coarsest_level < finest_level) return fail("coarsest_level must be >= finest_level");
+  if (max_points_per_level < 10) return fail("max_points_per_level must be >= 10");
+  if (max_iterations < 1) return fail("max_iterations must be >= 1");
+  if (min_points < 6) return fail("min_points must be >= 6");
+  if (!(huber_threshold > 0.0)) return fail("huber_threshold must be > 0");
+  if (!(max_residual_rms > 0.0)) return fail("max_residual_rms must be > 0");
+  if (!(min_gradient >= 0.0f)) return fail("min_gradient must be >= 0");
+  return Status::Ok();
 }
 
 bool RotationWarpResidual(const ImageLevel& current_level, const Eigen::Vector3d& ray_in_previous,

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/base/status.h"
 #include "core/geometry/so3.h"
 #include "core/image/image_pyramid.h"
 
@@ -43,7 +44,7 @@ struct RotationAlignerOptions {
   int min_points = 60;
   // ... or when the final RMS residual is above this [grey levels].
   double max_residual_rms = 25.0;
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 struct RotationAlignment {

@@ -129,5 +129,16 @@ TEST(RotationAlignerTest, FailsOnAFlatImage) {
   EXPECT_NE(alignment.message.find("texture"), std::string::npos) << alignment.message;
 }
 
+TEST(RotationAlignerOptionsTest, ValidateNamesTheBadField) {
+  EXPECT_TRUE(RotationAlignerOptions().Validate().ok());
+  RotationAlignerOptions options;
+  options.min_points = 5;
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(options.Validate().message().find("min_points"), std::string::npos);
+  options = RotationAlignerOptions();
+  options.finest_level = options.coarsest_level + 1;
+  EXPECT_NE(options.Validate().message().find("coarsest_level"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ego

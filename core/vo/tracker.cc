@@ -259,42 +259,39 @@ double MillisecondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-bool TrackerOptions::Check(std::string* why) const {
-  auto fail = [why](const char* message) {
-    *why = message;
-    return false;
+Status TrackerOptions::Validate() const {
+  const auto fail = [](const char* message) {
+    return InvalidArgumentError(std::string("tracker ") + message);
   };
-  if (finest_level < 0 || coarsest_level < finest_level) {
-    return fail("tracker levels must satisfy 0 <= finest_level <= coarsest_level");
-  }
-  if (max_iterations_per_level < 1) return fail("tracker max_iterations_per_level must be >= 1");
-  if (!(lambda_initial > 0.0) || !(lambda_max >= lambda_initial)) {
-    return fail("tracker lambda_initial must be > 0 and <= lambda_max");
-  }
+  if (finest_level < 0) return fail("finest_level must be >= 0");
+  if (coarsest_level < finest_level) return fail("coarsest_level must be >= finest_level");
+  if (max_iterations_per_level < 1) return fail("max_iterations_per_level must be >= 1");
+  if (!(lambda_initial > 0.0)) return fail("lambda_initial must be > 0");
+  if (!(lambda_max >= lambda_initial)) return fail("lambda_max must be >= lambda_initial");
   if (!(lambda_success_factor > 0.0 && lambda_success_factor <= 1.0)) {
-    return fail("tracker lambda_success_factor must be in (0, 1]");
+    return fail("lambda_success_factor must be in (0, 1]");
   }
-  if (!(lambda_failure_factor > 1.0)) return fail("tracker lambda_failure_factor must be > 1");
-  if (!(min_relative_decrease >= 0.0) || !(min_step_norm >= 0.0)) {
-    return fail("tracker convergence thresholds must be >= 0");
-  }
-  if (!(huber_threshold > 0.0)) return fail("tracker huber_threshold must be > 0");
-  if (!(photometric_noise_sigma > 0.0)) return fail("tracker photometric_noise_sigma must be > 0");
-  if (!(depth_variance_weight >= 0.0)) return fail("tracker depth_variance_weight must be >= 0");
-  if (!(min_gradient >= 0.0)) return fail("tracker min_gradient must be >= 0");
-  if (max_points_per_level < 1 || min_points_per_level < 1) {
-    return fail("tracker point counts must be >= 1");
-  }
+  if (!(lambda_failure_factor > 1.0)) return fail("lambda_failure_factor must be > 1");
+  if (!(min_relative_decrease >= 0.0)) return fail("min_relative_decrease must be >= 0");
+  if (!(min_step_norm >= 0.0)) return fail("min_step_norm must be >= 0");
+  if (!(huber_threshold > 0.0)) return fail("huber_threshold must be > 0");
+  if (!(photometric_noise_sigma > 0.0)) return fail("photometric_noise_sigma must be > 0");
+  if (!(depth_variance_weight >= 0.0)) return fail("depth_variance_weight must be >= 0");
+  if (!(min_gradient >= 0.0)) return fail("min_gradient must be >= 0");
+  if (max_points_per_level < 1) return fail("max_points_per_level must be >= 1");
+  if (min_points_per_level < 1) return fail("min_points_per_level must be >= 1");
   if (min_points_per_level > max_points_per_level) {
-    return fail("tracker min_points_per_level must not exceed max_points_per_level");
+    return fail("min_points_per_level must not exceed max_points_per_level");
   }
-  if (!(min_good_fraction >= 0.0 && min_good_fraction <= 1.0) ||
-      !(min_point_usage >= 0.0 && min_point_usage <= 1.0)) {
-    return fail("tracker min_good_fraction and min_point_usage must be in [0, 1]");
+  if (!(min_good_fraction >= 0.0 && min_good_fraction <= 1.0)) {
+    return fail("min_good_fraction must be in [0, 1]");
   }
-  if (!(max_residual_rms > 0.0)) return fail("tracker max_residual_rms must be > 0");
-  if (!(max_brightness_gain >= 1.0)) return fail("tracker max_brightness_gain must be >= 1");
-  return true;
+  if (!(min_point_usage >= 0.0 && min_point_usage <= 1.0)) {
+    return fail("min_point_usage must be in [0, 1]");
+  }
+  if (!(max_residual_rms > 0.0)) return fail("max_residual_rms must be > 0");
+  if (!(max_brightness_gain >= 1.0)) return fail("max_brightness_gain must be >= 1");
+  return Status::Ok();
 }
 
 std::string TrackingResult::BriefReport() const {
@@ -345,8 +342,7 @@ bool ComputePhotometricResidual(const ImageLevel& frame_level,
 }
 
 DirectTracker::DirectTracker(const TrackerOptions& options) : options_(options) {
-  [[maybe_unused]] std::string why;
-  assert(options_.Check(&why));
+  assert(options_.Validate().ok());
 }
 
 int DirectTracker::NumPoints(int level) const {

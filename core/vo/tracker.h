@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/status.h"
 #include "core/geometry/se3.h"
 #include "core/image/image_pyramid.h"
 #include "core/vo/keyframe.h"
@@ -120,7 +121,7 @@ struct TrackerOptions {
   // Gain a must lie in [1 / max_brightness_gain, max_brightness_gain].
   double max_brightness_gain = 3.0;
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // What one pyramid level of a Track call did.

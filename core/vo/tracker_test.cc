@@ -307,19 +307,19 @@ SolidTexture* TrackerTest::texture_ = nullptr;
 Render* TrackerTest::keyframe_render_ = nullptr;
 
 TEST_F(TrackerTest, OptionsCheck) {
-  std::string why;
-  EXPECT_TRUE(TrackerOptions().Check(&why)) << why;
+  EXPECT_TRUE(TrackerOptions().Validate().ok()) << TrackerOptions().Validate().message();
   TrackerOptions options;
   options.finest_level = 2;
   options.coarsest_level = 1;
-  EXPECT_FALSE(options.Check(&why));
-  EXPECT_FALSE(why.empty());
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_FALSE(options.Validate().message().empty());
   options = TrackerOptions();
   options.huber_threshold = 0.0;
-  EXPECT_FALSE(options.Check(&why));
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
   options = TrackerOptions();
   options.min_good_fraction = 1.5;
-  EXPECT_FALSE(options.Check(&why));
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(options.Validate().message().find("min_good_fraction"), std::string::npos);
 }
 
 TEST_F(TrackerTest, RecoversKnownMotion) {
