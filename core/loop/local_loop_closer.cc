@@ -127,7 +127,42 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
   const auto start = std::chrono::steady_clock::now();
   ++stats_.keyframes;
   if (!parent_id || Find(*parent_id) == nullptr) Reset();
+  DropOldKeyframes(timestamp_s);
+  // The parent may just have left the window: then the chain restarts here.
+  const Node* parent = parent_id ? Find(*parent_id) : nullptr;
+  if (parent == nullptr) Reset();
 
+  Node node{id, timestamp_s, {}, histogram, world_from_keyframe};
+  node.absolutely_corrected = absolutely_corrected;
+  node.absolute = references;
+  // Averaging runs when a loop closes: without either, 2D rotations are not needed.
+  const bool measure = options_.detect_loops && options_.average_rotations;
+  const bool use_2d = measure && (options_.loop_2d || options_.consecutive_edges);
+  if (use_2d) node.features = ExtractPairwiseFeatures(image, options_.pairwise);
+  if (parent != nullptr) AddOdometryEdges(*parent, use_2d, &node);
+
+  int loops = 0;
+  int significant = 0;  // Loops that show drift.
+  if (measure && options_.max_loop_candidates > 0) {
+    for (const Node* candidate : LoopCandidates(node)) {
+      ++stats_.candidates;
+      const std::optional<Measurement> measured = MeasureLoop(*candidate, node, measure_loop);
+      if (!measured) continue;
+      bool shows_drift = false;
+      if (!AddLoopEdge(*candidate, node, *measured, &shows_drift)) continue;
+      ++loops;
+      if (shows_drift) ++significant;
+    }
+  }
+  nodes_.push_back(std::move(node));
+
+  std::optional<Correction> correction;
+  if (significant > 0 && options_.average_rotations) correction = Average(loops);
+  stats_.time_s += SecondsSince(start);
+  return correction;
+}
+
+void LocalLoopCloser::DropOldKeyframes(double timestamp_s) {
   // Keyframes older than the averaging window leave it, with their edges;
   // those older than the loop window keep no features.
   while (!nodes_.empty() &&
@@ -142,122 +177,108 @@ std::optional<LocalLoopCloser::Correction> LocalLoopCloser::AddKeyframe(
     if (old.timestamp_s >= timestamp_s - options_.window_s) break;
     old.features = PairwiseFeatures{};
   }
-  // The parent may just have left the window: then the chain restarts here.
-  const Node* parent = parent_id ? Find(*parent_id) : nullptr;
-  if (parent == nullptr) Reset();
+}
 
-  Node node{id, timestamp_s, {}, histogram, world_from_keyframe};
-  node.absolutely_corrected = absolutely_corrected;
-  node.absolute = references;
-  // Averaging runs when a loop closes: without either, 2D rotations are not needed.
-  const bool measure = options_.detect_loops && options_.average_rotations;
-  const bool use_2d = measure && (options_.loop_2d || options_.consecutive_edges);
-  if (use_2d) node.features = ExtractPairwiseFeatures(image, options_.pairwise);
-  if (parent != nullptr) {
-    // The odometry's relative rotation, always; the 2D one when it agrees.
-    const SO3d odometry = node.world_from_keyframe.inverse() * parent->world_from_keyframe;
-    const double angle_deg = odometry.Log().norm() / kDegree;
-    const double seconds = timestamp_s - parent->timestamp_s;
-    const bool fast = seconds > 0.0 && angle_deg > options_.fast_turn_deg_per_s * seconds;
-    const double turn_sigma_deg =
-        (fast ? options_.fast_turn_sigma_per_deg : options_.odometry_sigma_per_deg) * angle_deg;
-    const double variance =
-        options_.odometry_sigma_deg * options_.odometry_sigma_deg + turn_sigma_deg * turn_sigma_deg;
-    node.chain_variance = parent->chain_variance + variance;
-    if (options_.odometry_sigma_deg > 0.0) {
-      edges_.push_back({parent->id, id, odometry, 1.0 / variance});
+void LocalLoopCloser::AddOdometryEdges(const Node& parent, bool use_2d, Node* node) {
+  // The odometry's relative rotation, always; the 2D one when it agrees.
+  const SO3d odometry = node->world_from_keyframe.inverse() * parent.world_from_keyframe;
+  const double angle_deg = odometry.Log().norm() / kDegree;
+  const double seconds = node->timestamp_s - parent.timestamp_s;
+  const bool fast = seconds > 0.0 && angle_deg > options_.fast_turn_deg_per_s * seconds;
+  const double turn_sigma_deg =
+      (fast ? options_.fast_turn_sigma_per_deg : options_.odometry_sigma_per_deg) * angle_deg;
+  const double variance =
+      options_.odometry_sigma_deg * options_.odometry_sigma_deg + turn_sigma_deg * turn_sigma_deg;
+  node->chain_variance = parent.chain_variance + variance;
+  if (options_.odometry_sigma_deg > 0.0) {
+    edges_.push_back({parent.id, node->id, odometry, 1.0 / variance});
+  }
+  double sigma_deg = 0.0;
+  if (options_.consecutive_edges && use_2d) {
+    if (const std::optional<SO3d> measured = Measure(parent, *node, &sigma_deg)) {
+      edges_.push_back({parent.id, node->id, *measured, InverseVariance(sigma_deg)});
+      ++stats_.consecutive_edges;
     }
+  }
+}
+
+std::vector<const LocalLoopCloser::Node*> LocalLoopCloser::LoopCandidates(const Node& node) const {
+  struct Candidate {
+    double angle_deg;
+    const Node* node;
+  };
+  std::vector<Candidate> candidates;
+  const double timestamp_s = node.timestamp_s;
+  for (const Node& old : nodes_) {
+    if (old.timestamp_s > timestamp_s - options_.min_loop_gap_s ||
+        old.timestamp_s < timestamp_s - options_.window_s) {
+      continue;
+    }
+    if (options_.keep_absolute_corrections && !options_.absolute_priors &&
+        (node.absolutely_corrected || ChainHasAbsoluteCorrection(old.id))) {
+      continue;
+    }
+    const double angle_deg = ViewAngleDeg(old.world_from_keyframe, node.world_from_keyframe);
+    if (angle_deg > options_.max_view_angle_deg) continue;
+    if (SymmetricKlDivergence(old.histogram, node.histogram) > options_.max_histogram_kl) {
+      continue;
+    }
+    candidates.push_back({angle_deg, &old});
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return a.angle_deg < b.angle_deg; });
+  if (static_cast<int>(candidates.size()) > options_.max_loop_candidates) {
+    candidates.resize(static_cast<size_t>(options_.max_loop_candidates));
+  }
+  std::vector<const Node*> nodes;
+  nodes.reserve(candidates.size());
+  for (const Candidate& candidate : candidates) nodes.push_back(candidate.node);
+  return nodes;
+}
+
+std::optional<LocalLoopCloser::Measurement> LocalLoopCloser::MeasureLoop(
+    const Node& old, const Node& node, const LoopMeasurer& measure_loop) {
+  std::optional<Measurement> measured;
+  if (measure_loop) measured = measure_loop(old.id);
+  if (measured) {
+    const SO3d odometry = node.world_from_keyframe.inverse() * old.world_from_keyframe;
+    const double disagreement_deg = AngularDistance(measured->to_from_from, odometry) / kDegree;
+    EGO_LOG(kDebug) << "keyframes " << old.id << " -> " << node.id << ": direct loop ["
+                    << measured->to_from_from.Log().transpose() << "], " << disagreement_deg
+                    << " deg from the odometry";
+    if (disagreement_deg > options_.max_disagreement_deg) {
+      ++stats_.rejected;
+      measured.reset();
+    }
+  } else if (options_.loop_2d) {
     double sigma_deg = 0.0;
-    if (options_.consecutive_edges && use_2d) {
-      if (const std::optional<SO3d> measured = Measure(*parent, node, &sigma_deg)) {
-        edges_.push_back({parent->id, id, *measured, InverseVariance(sigma_deg)});
-        ++stats_.consecutive_edges;
-      }
+    if (const std::optional<SO3d> rotation = Measure(old, node, &sigma_deg)) {
+      measured = Measurement{*rotation, sigma_deg};
     }
   }
+  return measured;
+}
 
-  // Loop candidates: older keyframes of the loop window looking the same
-  // way with a similar intensity histogram, most similar view first.
-  int loops = 0;
-  int significant = 0;  // Loops that show drift.
-  if (measure && options_.max_loop_candidates > 0) {
-    struct Candidate {
-      double angle_deg;
-      const Node* node;
-    };
-    std::vector<Candidate> candidates;
-    for (const Node& old : nodes_) {
-      if (old.timestamp_s > timestamp_s - options_.min_loop_gap_s ||
-          old.timestamp_s < timestamp_s - options_.window_s) {
-        continue;
-      }
-      if (options_.keep_absolute_corrections && !options_.absolute_priors &&
-          (node.absolutely_corrected || ChainHasAbsoluteCorrection(old.id))) {
-        continue;
-      }
-      const double angle_deg = ViewAngleDeg(old.world_from_keyframe, node.world_from_keyframe);
-      if (angle_deg > options_.max_view_angle_deg) continue;
-      if (SymmetricKlDivergence(old.histogram, node.histogram) > options_.max_histogram_kl) {
-        continue;
-      }
-      candidates.push_back({angle_deg, &old});
-    }
-    std::sort(candidates.begin(), candidates.end(),
-              [](const Candidate& a, const Candidate& b) { return a.angle_deg < b.angle_deg; });
-    if (static_cast<int>(candidates.size()) > options_.max_loop_candidates) {
-      candidates.resize(static_cast<size_t>(options_.max_loop_candidates));
-    }
-    for (const Candidate& candidate : candidates) {
-      ++stats_.candidates;
-      std::optional<Measurement> measured;
-      if (measure_loop) measured = measure_loop(candidate.node->id);
-      if (measured) {
-        const SO3d odometry =
-            node.world_from_keyframe.inverse() * candidate.node->world_from_keyframe;
-        const double disagreement_deg = AngularDistance(measured->to_from_from, odometry) / kDegree;
-        EGO_LOG(kDebug) << "keyframes " << candidate.node->id << " -> " << id << ": direct loop ["
-                        << measured->to_from_from.Log().transpose() << "], " << disagreement_deg
-                        << " deg from the odometry";
-        if (disagreement_deg > options_.max_disagreement_deg) {
-          ++stats_.rejected;
-          measured.reset();
-        }
-      } else if (options_.loop_2d) {
-        double sigma_deg = 0.0;
-        if (const std::optional<SO3d> rotation = Measure(*candidate.node, node, &sigma_deg)) {
-          measured = Measurement{*rotation, sigma_deg};
-        }
-      }
-      if (measured) {
-        const SO3d odometry =
-            node.world_from_keyframe.inverse() * candidate.node->world_from_keyframe;
-        const double disagreement_deg = AngularDistance(measured->to_from_from, odometry) / kDegree;
-        const double chain_variance = ChainVariance(candidate.node->id, node.chain_variance);
-        const double loop_variance = measured->sigma_deg * measured->sigma_deg;
-        const double expected_deg = std::sqrt(chain_variance + loop_variance);
-        EGO_LOG(kDebug) << "keyframes " << candidate.node->id << " -> " << id << ": loop "
-                        << disagreement_deg << " deg from the odometry, chain sigma "
-                        << std::sqrt(chain_variance) << " deg, loop sigma " << measured->sigma_deg
-                        << " deg";
-        // A loop that disagrees more than both sigmas explain is a wrong
-        // measurement, not drift.
-        if (disagreement_deg > options_.max_loop_sigmas * expected_deg) {
-          ++stats_.rejected;
-          continue;
-        }
-        edges_.push_back({candidate.node->id, id, measured->to_from_from, 1.0 / loop_variance});
-        ++loops;
-        ++stats_.loops;
-        if (chain_variance >= options_.min_chain_to_loop_variance * loop_variance) ++significant;
-      }
-    }
+bool LocalLoopCloser::AddLoopEdge(const Node& old, const Node& node, const Measurement& measured,
+                                  bool* shows_drift) {
+  const SO3d odometry = node.world_from_keyframe.inverse() * old.world_from_keyframe;
+  const double disagreement_deg = AngularDistance(measured.to_from_from, odometry) / kDegree;
+  const double chain_variance = ChainVariance(old.id, node.chain_variance);
+  const double loop_variance = measured.sigma_deg * measured.sigma_deg;
+  const double expected_deg = std::sqrt(chain_variance + loop_variance);
+  EGO_LOG(kDebug) << "keyframes " << old.id << " -> " << node.id << ": loop " << disagreement_deg
+                  << " deg from the odometry, chain sigma " << std::sqrt(chain_variance)
+                  << " deg, loop sigma " << measured.sigma_deg << " deg";
+  // A loop that disagrees more than both sigmas explain is a wrong
+  // measurement, not drift.
+  if (disagreement_deg > options_.max_loop_sigmas * expected_deg) {
+    ++stats_.rejected;
+    return false;
   }
-  nodes_.push_back(std::move(node));
-
-  std::optional<Correction> correction;
-  if (significant > 0 && options_.average_rotations) correction = Average(loops);
-  stats_.time_s += SecondsSince(start);
-  return correction;
+  edges_.push_back({old.id, node.id, measured.to_from_from, 1.0 / loop_variance});
+  ++stats_.loops;
+  *shows_drift = chain_variance >= options_.min_chain_to_loop_variance * loop_variance;
+  return true;
 }
 
 std::optional<LocalLoopCloser::Correction> LocalLoopCloser::Average(int loops) {

@@ -256,6 +256,25 @@ class LocalLoopCloser {
   // odometry's; counts the outcome.
   // Sets *sigma_deg to the measurement's sigma.
   std::optional<SO3d> Measure(const Node& from, const Node& to, double* sigma_deg);
+  // Drops the keyframes older than the averaging window (with their edges)
+  // and the features of those older than the loop window.
+  void DropOldKeyframes(double timestamp_s);
+  // Adds the odometry edge from `parent` to `node` (and the 2D one when
+  // consecutive_edges and use_2d), and sets node's chain variance.
+  void AddOdometryEdges(const Node& parent, bool use_2d, Node* node);
+  // Older keyframes of the loop window looking the same way as `node` with a
+  // similar intensity histogram, most similar view first, at most
+  // max_loop_candidates.
+  std::vector<const Node*> LoopCandidates(const Node& node) const;
+  // The loop from `old` to `node`: by `measure_loop` when it gives one that
+  // agrees with the odometry, else by the 2D rotation when loop_2d is on.
+  std::optional<Measurement> MeasureLoop(const Node& old, const Node& node,
+                                         const LoopMeasurer& measure_loop);
+  // Adds the loop edge unless its disagreement with the odometry is more
+  // than both sigmas explain; *shows_drift: the chain's variance is large
+  // enough against the loop's for the loop to show drift.
+  bool AddLoopEdge(const Node& old, const Node& node, const Measurement& measured,
+                   bool* shows_drift);
   std::optional<Correction> Average(int loops);
 
   LoopClosureOptions options_;

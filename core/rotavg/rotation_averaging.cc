@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <queue>
 #include <sstream>
@@ -509,33 +510,29 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
   return AverageRotations(edges, {}, initial_cam_from_world, options);
 }
 
-StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRotation>& edges,
-                                                   const std::vector<RotationPrior>& priors,
-                                                   const std::vector<SO3d>& initial_cam_from_world,
-                                                   const RotationAveragingOptions& options) {
-  const auto start_time = std::chrono::steady_clock::now();
-  if (const Status invalid = options.Validate(); !invalid.ok()) {
-    return InvalidArgumentError("rotation averaging options: " + invalid.message());
-  }
+namespace {
 
-  RotationAveragingResult result;
-  if (initial_cam_from_world.empty()) {
-    int num_cameras = 0;
-    for (const RelativeRotation& edge : edges) {
-      num_cameras = std::max({num_cameras, edge.i + 1, edge.j + 1});
-    }
-    if (num_cameras == 0)
-      return InvalidArgumentError("rotation averaging: no edges and no cameras");
-    StatusOr<std::vector<SO3d>> tree = SpanningTreeRotations(edges, num_cameras, options.gauge);
-    if (!tree.ok()) return tree.status();
-    result.cam_from_world = std::move(tree).value();
-  } else {
+// The start: the caller's rotations (their view graph checked), or without
+// them a spanning tree of the edges over as many cameras as they name.
+StatusOr<std::vector<SO3d>> StartRotations(const std::vector<RelativeRotation>& edges,
+                                           const std::vector<SO3d>& initial_cam_from_world,
+                                           int gauge) {
+  if (!initial_cam_from_world.empty()) {
     EGO_RETURN_IF_ERROR(
-        CheckViewGraph(edges, static_cast<int>(initial_cam_from_world.size()), options.gauge));
-    result.cam_from_world = initial_cam_from_world;
+        CheckViewGraph(edges, static_cast<int>(initial_cam_from_world.size()), gauge));
+    return initial_cam_from_world;
   }
-  std::vector<SO3d>& cam_from_world = result.cam_from_world;
-  const int num_cameras = static_cast<int>(cam_from_world.size());
+  int num_cameras = 0;
+  for (const RelativeRotation& edge : edges) {
+    num_cameras = std::max({num_cameras, edge.i + 1, edge.j + 1});
+  }
+  if (num_cameras == 0) return InvalidArgumentError("rotation averaging: no edges and no cameras");
+  return SpanningTreeRotations(edges, num_cameras, gauge);
+}
+
+// InvalidArgument naming the first prior whose camera, weight, rotation, axes
+// or offset is out of range.
+Status CheckPriors(const std::vector<RotationPrior>& priors, int num_cameras) {
   for (size_t p = 0; p < priors.size(); ++p) {
     const RotationPrior& prior = priors[p];
     const std::string name = "prior " + std::to_string(p);
@@ -551,29 +548,27 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
     }
     if (prior.offset < -1) return InvalidArgumentError(name + ": offset must be >= -1");
   }
-  int num_offsets = 0;
-  for (const RotationPrior& prior : priors) num_offsets = std::max(num_offsets, prior.offset + 1);
-  std::vector<SO3d>& offsets = result.prior_offsets;
-  offsets.assign(static_cast<size_t>(num_offsets), SO3d());
-  RotationAveragingSummary& summary = result.summary;
-  summary.num_cameras = num_cameras;
-  summary.num_edges = static_cast<int>(edges.size());
+  return Status::Ok();
+}
 
-  const size_t num_edges = edges.size();
-  std::vector<Eigen::Vector3d> errors(num_edges);
-  std::vector<double> residuals(num_edges);  // [rad]
-  auto relinearise = [&]() {
-    for (size_t e = 0; e < num_edges; ++e) {
+// The errors of every edge and prior at the current cameras and offsets.
+struct Linearisation {
+  std::vector<Eigen::Vector3d> errors;
+  std::vector<double> residuals;  // [rad]
+  std::vector<Eigen::Vector3d> prior_errors;
+  std::vector<double> prior_residuals;  // [rad]
+
+  void Update(const std::vector<RelativeRotation>& edges, const std::vector<RotationPrior>& priors,
+              const std::vector<SO3d>& cam_from_world, const std::vector<SO3d>& offsets) {
+    errors.resize(edges.size());
+    residuals.resize(edges.size());
+    for (size_t e = 0; e < edges.size(); ++e) {
       errors[e] = EdgeError(edges[e], cam_from_world);
       residuals[e] = errors[e].norm();
     }
-  };
-  const size_t num_priors = priors.size();
-  std::vector<Eigen::Vector3d> prior_errors(num_priors);
-  std::vector<double> prior_residuals(num_priors);  // [rad]
-  auto relinearise_all = [&]() {
-    relinearise();
-    for (size_t p = 0; p < num_priors; ++p) {
+    prior_errors.resize(priors.size());
+    prior_residuals.resize(priors.size());
+    for (size_t p = 0; p < priors.size(); ++p) {
       const SO3d measured =
           priors[p].offset < 0
               ? priors[p].cam_from_world
@@ -581,112 +576,185 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
       prior_errors[p] = (cam_from_world[priors[p].camera].inverse() * measured).Log();
       prior_residuals[p] = (priors[p].axes * prior_errors[p]).norm();
     }
-  };
-  relinearise_all();
-  summary.initial_median_residual_deg = kDegPerRad * Median(residuals);
+  }
+};
 
+// The robust weight of a residual r [rad]: 1 for L2, Geman-McClure with
+// scale sigma [rad] otherwise.
+double RobustWeight(RotationLoss loss, double sigma, double r) {
+  if (loss == RotationLoss::kL2) return 1.0;
+  const double ratio = sigma * sigma / (sigma * sigma + r * r);
+  return ratio * ratio;
+}
+
+// Reweighted least-squares steps over the cameras (and prior offsets) of one
+// averaging: the Laplacian solver, or the block solver when there are priors.
+class ReweightedSteps {
+ public:
+  ReweightedSteps(const std::vector<RelativeRotation>& edges,
+                  const std::vector<RotationPrior>& priors, int num_cameras, int num_offsets,
+                  const RotationAveragingOptions& options)
+      : edges_(edges),
+        priors_(priors),
+        solver_(edges, num_cameras, options.gauge),
+        weights_(edges.size()),
+        prior_weights_(priors.size()),
+        offset_logs_(static_cast<size_t>(num_offsets)) {
+    if (!priors.empty()) {
+      block_solver_ = std::make_unique<BlockSolver>(edges, priors, num_cameras, num_offsets,
+                                                    options.gauge, options.prior_offset_weight);
+    }
+  }
+
+  // Reweighted steps until one moves no camera by more than `stop` or the
+  // iterations run out; counts them in *iterations. True when it stopped
+  // before running out.
+  StatusOr<bool> Run(int max_iterations, const std::function<double(double)>& weight_of,
+                     double stop, int* iterations, std::vector<SO3d>* cam_from_world,
+                     std::vector<SO3d>* offsets, Linearisation* linearisation,
+                     const std::function<void()>& before_step = nullptr) {
+    const int num_cameras = static_cast<int>(cam_from_world->size());
+    for (int it = 0; it < max_iterations; ++it) {
+      if (before_step) before_step();
+      for (size_t e = 0; e < edges_.size(); ++e) {
+        weights_[e] = edges_[e].weight * weight_of(linearisation->residuals[e]);
+      }
+      for (size_t p = 0; p < priors_.size(); ++p) {
+        prior_weights_[p] = priors_[p].weight * weight_of(linearisation->prior_residuals[p]);
+      }
+      for (size_t g = 0; g < offsets->size(); ++g) offset_logs_[g] = (*offsets)[g].Log();
+      const bool solved = block_solver_
+                              ? block_solver_->Solve(weights_, linearisation->errors,
+                                                     prior_weights_, linearisation->prior_errors,
+                                                     offset_logs_, &steps_, &offset_steps_)
+                              : solver_.Solve(weights_, linearisation->errors, &steps_);
+      if (!solved) return InternalError("rotation averaging: the reweighted system is singular");
+      double largest = 0.0;
+      for (int c = 0; c < num_cameras; ++c) {
+        (*cam_from_world)[c] = (*cam_from_world)[c] * SO3d::Exp(steps_[c]);
+        largest = std::max(largest, steps_[c].norm());
+      }
+      for (size_t g = 0; g < offsets->size(); ++g) {
+        (*offsets)[g] = SO3d::Exp(offset_steps_[g]) * (*offsets)[g];
+        largest = std::max(largest, offset_steps_[g].norm());
+      }
+      linearisation->Update(edges_, priors_, *cam_from_world, *offsets);
+      ++*iterations;
+      if (largest < stop) return true;
+    }
+    return false;
+  }
+
+ private:
+  const std::vector<RelativeRotation>& edges_;
+  const std::vector<RotationPrior>& priors_;
+  LaplacianSolver solver_;
+  std::unique_ptr<BlockSolver> block_solver_;  // With priors only.
+  std::vector<double> weights_;
+  std::vector<double> prior_weights_;
+  std::vector<Eigen::Vector3d> steps_;
+  std::vector<Eigen::Vector3d> offset_logs_;
+  std::vector<Eigen::Vector3d> offset_steps_;
+};
+
+// The IRLS-L1 start, the robust IRLS and the re-seating rounds (header) on
+// more than one camera; moves result's cameras and offsets and counts the
+// iterations in its summary.
+Status RunPhases(const std::vector<RelativeRotation>& edges,
+                 const std::vector<RotationPrior>& priors, const RotationAveragingOptions& options,
+                 Linearisation* linearisation, RotationAveragingResult* result) {
+  std::vector<SO3d>& cam_from_world = result->cam_from_world;
+  std::vector<SO3d>& offsets = result->prior_offsets;
+  RotationAveragingSummary& summary = result->summary;
   const double sigma = options.robust_sigma_deg / kDegPerRad;
   const double l1_epsilon = options.l1_epsilon_deg / kDegPerRad;
   const double tolerance = options.tolerance_deg / kDegPerRad;
-  auto robust_weight = [&](double r) {
-    if (options.loss == RotationLoss::kL2) return 1.0;
-    const double ratio = sigma * sigma / (sigma * sigma + r * r);
-    return ratio * ratio;
-  };
+  const auto robust_weight = [&](double r) { return RobustWeight(options.loss, sigma, r); };
+  ReweightedSteps steps(edges, priors, static_cast<int>(cam_from_world.size()),
+                        static_cast<int>(offsets.size()), options);
+  if (options.l1_start) {
+    // w = 1 / sqrt(r^2 + eps^2), eps the current median residual (header).
+    double epsilon = l1_epsilon;
+    EGO_ASSIGN_OR_RETURN(
+        summary.converged,
+        steps.Run(
+            options.max_l1_iterations,
+            [&](double r) { return 1.0 / std::sqrt(r * r + epsilon * epsilon); }, tolerance,
+            &summary.l1_iterations, &cam_from_world, &offsets, linearisation,
+            [&]() { epsilon = std::max(l1_epsilon, Median(linearisation->residuals)); }));
+  }
+  if (options.max_irls_iterations <= 0) return Status::Ok();
+  EGO_ASSIGN_OR_RETURN(summary.converged, steps.Run(options.max_irls_iterations, robust_weight,
+                                                    tolerance, &summary.irls_iterations,
+                                                    &cam_from_world, &offsets, linearisation));
+  const int reseat_rounds =
+      options.loss == RotationLoss::kGemanMcClure ? options.max_reseat_rounds : 0;
+  for (int round = 0; round < reseat_rounds; ++round) {
+    const int reseated =
+        ReseatCameras(edges, linearisation->residuals, sigma, options.gauge, &cam_from_world);
+    if (reseated == 0) break;
+    summary.reseated_cameras += reseated;
+    linearisation->Update(edges, priors, cam_from_world, offsets);
+    int more = 0;
+    EGO_ASSIGN_OR_RETURN(summary.converged,
+                         steps.Run(options.max_irls_iterations, robust_weight, tolerance, &more,
+                                   &cam_from_world, &offsets, linearisation));
+    summary.irls_iterations += more;
+  }
+  return Status::Ok();
+}
 
+// The final weights, residuals and outlier count of the result.
+void ReportResiduals(const Linearisation& linearisation, const RotationAveragingOptions& options,
+                     RotationAveragingResult* result) {
+  const double sigma = options.robust_sigma_deg / kDegPerRad;
+  const size_t num_edges = linearisation.residuals.size();
+  result->edge_weights.resize(num_edges);
+  result->edge_residuals_deg.resize(num_edges);
+  for (size_t e = 0; e < num_edges; ++e) {
+    result->edge_weights[e] = RobustWeight(options.loss, sigma, linearisation.residuals[e]);
+    result->edge_residuals_deg[e] = kDegPerRad * linearisation.residuals[e];
+    if (linearisation.residuals[e] > sigma) ++result->summary.outlier_edges;
+  }
+  const size_t num_priors = linearisation.prior_residuals.size();
+  result->prior_residuals_deg.resize(num_priors);
+  for (size_t p = 0; p < num_priors; ++p) {
+    result->prior_residuals_deg[p] = kDegPerRad * linearisation.prior_residuals[p];
+  }
+  result->summary.final_median_residual_deg = kDegPerRad * Median(linearisation.residuals);
+}
+
+}  // namespace
+
+StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRotation>& edges,
+                                                   const std::vector<RotationPrior>& priors,
+                                                   const std::vector<SO3d>& initial_cam_from_world,
+                                                   const RotationAveragingOptions& options) {
+  const auto start_time = std::chrono::steady_clock::now();
+  if (const Status invalid = options.Validate(); !invalid.ok()) {
+    return InvalidArgumentError("rotation averaging options: " + invalid.message());
+  }
+  RotationAveragingResult result;
+  EGO_ASSIGN_OR_RETURN(result.cam_from_world,
+                       StartRotations(edges, initial_cam_from_world, options.gauge));
+  const int num_cameras = static_cast<int>(result.cam_from_world.size());
+  EGO_RETURN_IF_ERROR(CheckPriors(priors, num_cameras));
+  int num_offsets = 0;
+  for (const RotationPrior& prior : priors) num_offsets = std::max(num_offsets, prior.offset + 1);
+  result.prior_offsets.assign(static_cast<size_t>(num_offsets), SO3d());
+  RotationAveragingSummary& summary = result.summary;
+  summary.num_cameras = num_cameras;
+  summary.num_edges = static_cast<int>(edges.size());
+
+  Linearisation linearisation;
+  linearisation.Update(edges, priors, result.cam_from_world, result.prior_offsets);
+  summary.initial_median_residual_deg = kDegPerRad * Median(linearisation.residuals);
   if (num_cameras > 1) {
-    LaplacianSolver solver(edges, num_cameras, options.gauge);
-    std::optional<BlockSolver> block_solver;
-    if (num_priors > 0) {
-      block_solver.emplace(edges, priors, num_cameras, num_offsets, options.gauge,
-                           options.prior_offset_weight);
-    }
-    std::vector<double> weights(num_edges);
-    std::vector<double> prior_weights(num_priors);
-    std::vector<Eigen::Vector3d> steps;
-    std::vector<Eigen::Vector3d> offset_logs(static_cast<size_t>(num_offsets));
-    std::vector<Eigen::Vector3d> offset_steps;
-    // Reweighted steps until one moves no camera by more than `stop` or the
-    // iterations run out; counts them in *iterations.
-    auto run_phase = [&](int max_iterations, const std::function<double(double)>& weight_of,
-                         double stop, int* iterations,
-                         const std::function<void()>& before_step = nullptr) -> StatusOr<bool> {
-      for (int it = 0; it < max_iterations; ++it) {
-        if (before_step) before_step();
-        for (size_t e = 0; e < num_edges; ++e) {
-          weights[e] = edges[e].weight * weight_of(residuals[e]);
-        }
-        for (size_t p = 0; p < num_priors; ++p) {
-          prior_weights[p] = priors[p].weight * weight_of(prior_residuals[p]);
-        }
-        for (size_t g = 0; g < offsets.size(); ++g) offset_logs[g] = offsets[g].Log();
-        const bool solved = block_solver
-                                ? block_solver->Solve(weights, errors, prior_weights, prior_errors,
-                                                      offset_logs, &steps, &offset_steps)
-                                : solver.Solve(weights, errors, &steps);
-        if (!solved) {
-          return InternalError("rotation averaging: the reweighted system is singular");
-        }
-        double largest = 0.0;
-        for (int c = 0; c < num_cameras; ++c) {
-          cam_from_world[c] = cam_from_world[c] * SO3d::Exp(steps[c]);
-          largest = std::max(largest, steps[c].norm());
-        }
-        for (size_t g = 0; g < offsets.size(); ++g) {
-          offsets[g] = SO3d::Exp(offset_steps[g]) * offsets[g];
-          largest = std::max(largest, offset_steps[g].norm());
-        }
-        relinearise_all();
-        ++*iterations;
-        if (largest < stop) return true;
-      }
-      return false;
-    };
-    if (options.l1_start) {
-      // w = 1 / sqrt(r^2 + eps^2), eps the current median residual (header).
-      double epsilon = l1_epsilon;
-      StatusOr<bool> l1 = run_phase(
-          options.max_l1_iterations,
-          [&](double r) { return 1.0 / std::sqrt(r * r + epsilon * epsilon); }, tolerance,
-          &summary.l1_iterations, [&]() { epsilon = std::max(l1_epsilon, Median(residuals)); });
-      if (!l1.ok()) return l1.status();
-      summary.converged = *l1;
-    }
-    if (options.max_irls_iterations > 0) {
-      StatusOr<bool> irls = run_phase(options.max_irls_iterations, robust_weight, tolerance,
-                                      &summary.irls_iterations);
-      if (!irls.ok()) return irls.status();
-      summary.converged = *irls;
-      const int reseat_rounds =
-          options.loss == RotationLoss::kGemanMcClure ? options.max_reseat_rounds : 0;
-      for (int round = 0; round < reseat_rounds; ++round) {
-        const int reseated = ReseatCameras(edges, residuals, sigma, options.gauge, &cam_from_world);
-        if (reseated == 0) break;
-        summary.reseated_cameras += reseated;
-        relinearise_all();
-        int more = 0;
-        irls = run_phase(options.max_irls_iterations, robust_weight, tolerance, &more);
-        if (!irls.ok()) return irls.status();
-        summary.irls_iterations += more;
-        summary.converged = *irls;
-      }
-    }
+    EGO_RETURN_IF_ERROR(RunPhases(edges, priors, options, &linearisation, &result));
   } else {
     summary.converged = true;
   }
-
-  result.edge_weights.resize(num_edges);
-  result.edge_residuals_deg.resize(num_edges);
-  for (size_t e = 0; e < num_edges; ++e) {
-    result.edge_weights[e] = robust_weight(residuals[e]);
-    result.edge_residuals_deg[e] = kDegPerRad * residuals[e];
-    if (residuals[e] > sigma) ++summary.outlier_edges;
-  }
-  result.prior_residuals_deg.resize(num_priors);
-  for (size_t p = 0; p < num_priors; ++p) {
-    result.prior_residuals_deg[p] = kDegPerRad * prior_residuals[p];
-  }
-  summary.final_median_residual_deg = kDegPerRad * Median(residuals);
+  ReportResiduals(linearisation, options, &result);
   summary.time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return result;

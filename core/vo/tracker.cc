@@ -248,6 +248,110 @@ bool SolveDamped(const Eigen::MatrixXd& h, const Eigen::VectorXd& g, double lamb
   return true;
 }
 
+// Level 0 of BuildPoints' grid: each valid pixel's smoothed inverse depth
+// and variance (the raw variance before smoothing); 0 marks an empty cell.
+void FinestDepthGrid(const DepthMap& depth, std::vector<float>* grid_d,
+                     std::vector<float>* grid_v) {
+  const std::vector<DepthHypothesis>& pixels = depth.pixels();
+  grid_d->assign(pixels.size(), 0.0f);
+  grid_v->assign(pixels.size(), 0.0f);
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const DepthHypothesis& h = pixels[i];
+    if (!h.valid) continue;
+    const float d = h.inverse_depth_smoothed;
+    const float variance = h.variance_smoothed > 0.0f ? h.variance_smoothed : h.variance;
+    if (!(d > 0.0f) || !std::isfinite(d) || !(variance > 0.0f) || !std::isfinite(variance)) {
+      continue;
+    }
+    (*grid_d)[i] = d;
+    (*grid_v)[i] = variance;
+  }
+}
+
+// The next coarser grid (size `coarse`) from a finer one (size `fine`):
+// inverse-variance weighted 2x2 blocks (see the header); 0 marks an empty cell.
+void CoarserDepthGrid(cv::Size fine, cv::Size coarse, const std::vector<float>& fine_d,
+                      const std::vector<float>& fine_v, std::vector<float>* grid_d,
+                      std::vector<float>* grid_v) {
+  const int fine_w = fine.width, fine_h = fine.height;
+  const int w = coarse.width, h = coarse.height;
+  grid_d->assign(static_cast<size_t>(w) * h, 0.0f);
+  grid_v->assign(static_cast<size_t>(w) * h, 0.0f);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      float sum_inverse_variance = 0.0f;
+      float sum_weighted_d = 0.0f;
+      int count = 0;
+      for (int dy = 0; dy < 2; ++dy) {
+        const int fy = 2 * y + dy;
+        if (fy >= fine_h) continue;
+        for (int dx = 0; dx < 2; ++dx) {
+          const int fx = 2 * x + dx;
+          if (fx >= fine_w) continue;
+          const size_t j = static_cast<size_t>(fy) * fine_w + fx;
+          if (fine_d[j] <= 0.0f) continue;
+          const float inverse_variance = 1.0f / fine_v[j];
+          sum_inverse_variance += inverse_variance;
+          sum_weighted_d += fine_d[j] * inverse_variance;
+          ++count;
+        }
+      }
+      if (count == 0) continue;
+      const size_t i = static_cast<size_t>(y) * w + x;
+      (*grid_d)[i] = sum_weighted_d / sum_inverse_variance;
+      (*grid_v)[i] = static_cast<float>(count) / sum_inverse_variance;
+    }
+  }
+}
+
+// The point set of pyramid level `l` (appended to the cleared `points`): the
+// inner cells with depth and a keyframe gradient of at least min_grad_sq,
+// subsampled by a pixel hash to about max_points.
+void SelectPoints(const ImageLevel& level, int l, const std::vector<float>& grid_d,
+                  const std::vector<float>& grid_v, float min_grad_sq, int max_points,
+                  DirectTracker::LevelPoints* points) {
+  const int w = level.intensity.cols, h = level.intensity.rows;
+  int candidates = 0;
+  for (int y = 1; y + 1 < h; ++y) {
+    const float* grad_sq = level.grad_sq.ptr<float>(y);
+    for (int x = 1; x + 1 < w; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
+      candidates += (grid_d[i] > 0.0f && grad_sq[x] >= min_grad_sq) ? 1 : 0;
+    }
+  }
+  // Keep a pixel when its 32-bit hash is below keep_ratio * 2^32.
+  const double keep_ratio =
+      candidates > max_points ? static_cast<double>(max_points) / candidates : 1.0;
+  const uint64_t hash_limit = static_cast<uint64_t>(keep_ratio * 4294967296.0);
+  const size_t expected = static_cast<size_t>(std::min(candidates, max_points));
+  for (std::vector<float>* array : {&points->x, &points->y, &points->z, &points->inverse_depth,
+                                    &points->variance, &points->intensity}) {
+    array->reserve(expected + expected / 8 + 16);
+  }
+  const double fx_inverse = 1.0 / level.camera.fx(), fy_inverse = 1.0 / level.camera.fy();
+  const double cx = level.camera.cx(), cy = level.camera.cy();
+  for (int y = 1; y + 1 < h; ++y) {
+    const float* grad_sq = level.grad_sq.ptr<float>(y);
+    const float* intensity = level.intensity.ptr<float>(y);
+    for (int x = 1; x + 1 < w; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
+      const float d = grid_d[i];
+      if (!(d > 0.0f) || grad_sq[x] < min_grad_sq) continue;
+      if (keep_ratio < 1.0 && PixelHash(static_cast<uint32_t>(x), static_cast<uint32_t>(y),
+                                        static_cast<uint32_t>(l)) >= hash_limit) {
+        continue;
+      }
+      const float depth = 1.0f / d;
+      points->x.push_back(static_cast<float>((x - cx) * fx_inverse) * depth);
+      points->y.push_back(static_cast<float>((y - cy) * fy_inverse) * depth);
+      points->z.push_back(depth);
+      points->inverse_depth.push_back(d);
+      points->variance.push_back(grid_v[i]);
+      points->intensity.push_back(intensity[x]);
+    }
+  }
+}
+
 bool IsFinite(const SE3d& pose) {
   return pose.translation().allFinite() && pose.rotation().matrix().allFinite();
 }
@@ -371,114 +475,18 @@ void DirectTracker::BuildPoints(const Keyframe& keyframe, PointScratch* scratch,
          keyframe.depth.height() == pyramid.level(0).intensity.rows);
   scratch->inverse_depth.resize(static_cast<size_t>(num_levels));
   scratch->variance.resize(static_cast<size_t>(num_levels));
-
-  // Level 0 grid from the depth map; 0 marks an empty cell.
-  {
-    const std::vector<DepthHypothesis>& pixels = keyframe.depth.pixels();
-    std::vector<float>& grid_d = scratch->inverse_depth[0];
-    std::vector<float>& grid_v = scratch->variance[0];
-    grid_d.assign(pixels.size(), 0.0f);
-    grid_v.assign(pixels.size(), 0.0f);
-    for (size_t i = 0; i < pixels.size(); ++i) {
-      const DepthHypothesis& h = pixels[i];
-      if (!h.valid) continue;
-      const float d = h.inverse_depth_smoothed;
-      const float variance = h.variance_smoothed > 0.0f ? h.variance_smoothed : h.variance;
-      if (!(d > 0.0f) || !std::isfinite(d) || !(variance > 0.0f) || !std::isfinite(variance)) {
-        continue;
-      }
-      grid_d[i] = d;
-      grid_v[i] = variance;
-    }
-  }
-  // Coarser grids: inverse-variance weighted 2x2 blocks (see the header).
+  FinestDepthGrid(keyframe.depth, &scratch->inverse_depth[0], &scratch->variance[0]);
   for (int l = 1; l < num_levels; ++l) {
-    const cv::Mat& fine_image = pyramid.level(l - 1).intensity;
-    const cv::Mat& coarse_image = pyramid.level(l).intensity;
-    const int fine_w = fine_image.cols, fine_h = fine_image.rows;
-    const int w = coarse_image.cols, h = coarse_image.rows;
-    const std::vector<float>& fine_d = scratch->inverse_depth[static_cast<size_t>(l - 1)];
-    const std::vector<float>& fine_v = scratch->variance[static_cast<size_t>(l - 1)];
-    std::vector<float>& grid_d = scratch->inverse_depth[static_cast<size_t>(l)];
-    std::vector<float>& grid_v = scratch->variance[static_cast<size_t>(l)];
-    grid_d.assign(static_cast<size_t>(w) * h, 0.0f);
-    grid_v.assign(static_cast<size_t>(w) * h, 0.0f);
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        float sum_inverse_variance = 0.0f;
-        float sum_weighted_d = 0.0f;
-        int count = 0;
-        for (int dy = 0; dy < 2; ++dy) {
-          const int fy = 2 * y + dy;
-          if (fy >= fine_h) continue;
-          for (int dx = 0; dx < 2; ++dx) {
-            const int fx = 2 * x + dx;
-            if (fx >= fine_w) continue;
-            const size_t j = static_cast<size_t>(fy) * fine_w + fx;
-            if (fine_d[j] <= 0.0f) continue;
-            const float inverse_variance = 1.0f / fine_v[j];
-            sum_inverse_variance += inverse_variance;
-            sum_weighted_d += fine_d[j] * inverse_variance;
-            ++count;
-          }
-        }
-        if (count == 0) continue;
-        const size_t i = static_cast<size_t>(y) * w + x;
-        grid_d[i] = sum_weighted_d / sum_inverse_variance;
-        grid_v[i] = static_cast<float>(count) / sum_inverse_variance;
-      }
-    }
+    const size_t k = static_cast<size_t>(l);
+    CoarserDepthGrid(pyramid.level(l - 1).intensity.size(), pyramid.level(l).intensity.size(),
+                     scratch->inverse_depth[k - 1], scratch->variance[k - 1],
+                     &scratch->inverse_depth[k], &scratch->variance[k]);
   }
-
-  // Point sets: cells with depth and enough keyframe gradient, subsampled to the cap.
   const float min_grad_sq = static_cast<float>(options_.min_gradient * options_.min_gradient);
   for (int l = 0; l < num_levels; ++l) {
-    const ImageLevel& level = pyramid.level(l);
-    const std::vector<float>& grid_d = scratch->inverse_depth[static_cast<size_t>(l)];
-    const std::vector<float>& grid_v = scratch->variance[static_cast<size_t>(l)];
-    const int w = level.intensity.cols, h = level.intensity.rows;
-    int candidates = 0;
-    for (int y = 1; y + 1 < h; ++y) {
-      const float* grad_sq = level.grad_sq.ptr<float>(y);
-      for (int x = 1; x + 1 < w; ++x) {
-        const size_t i = static_cast<size_t>(y) * w + x;
-        candidates += (grid_d[i] > 0.0f && grad_sq[x] >= min_grad_sq) ? 1 : 0;
-      }
-    }
-    // Keep a pixel when its 32-bit hash is below keep_ratio * 2^32.
-    const double keep_ratio = candidates > options_.max_points_per_level
-                                  ? static_cast<double>(options_.max_points_per_level) / candidates
-                                  : 1.0;
-    const uint64_t hash_limit = static_cast<uint64_t>(keep_ratio * 4294967296.0);
-    LevelPoints& points = out->levels[static_cast<size_t>(l)];
-    const size_t expected =
-        static_cast<size_t>(std::min(candidates, options_.max_points_per_level));
-    for (std::vector<float>* array : {&points.x, &points.y, &points.z, &points.inverse_depth,
-                                      &points.variance, &points.intensity}) {
-      array->reserve(expected + expected / 8 + 16);
-    }
-    const double fx_inverse = 1.0 / level.camera.fx(), fy_inverse = 1.0 / level.camera.fy();
-    const double cx = level.camera.cx(), cy = level.camera.cy();
-    for (int y = 1; y + 1 < h; ++y) {
-      const float* grad_sq = level.grad_sq.ptr<float>(y);
-      const float* intensity = level.intensity.ptr<float>(y);
-      for (int x = 1; x + 1 < w; ++x) {
-        const size_t i = static_cast<size_t>(y) * w + x;
-        const float d = grid_d[i];
-        if (!(d > 0.0f) || grad_sq[x] < min_grad_sq) continue;
-        if (keep_ratio < 1.0 && PixelHash(static_cast<uint32_t>(x), static_cast<uint32_t>(y),
-                                          static_cast<uint32_t>(l)) >= hash_limit) {
-          continue;
-        }
-        const float depth = 1.0f / d;
-        points.x.push_back(static_cast<float>((x - cx) * fx_inverse) * depth);
-        points.y.push_back(static_cast<float>((y - cy) * fy_inverse) * depth);
-        points.z.push_back(depth);
-        points.inverse_depth.push_back(d);
-        points.variance.push_back(grid_v[i]);
-        points.intensity.push_back(intensity[x]);
-      }
-    }
+    const size_t k = static_cast<size_t>(l);
+    SelectPoints(pyramid.level(l), l, scratch->inverse_depth[k], scratch->variance[k], min_grad_sq,
+                 options_.max_points_per_level, &out->levels[k]);
   }
 }
 
@@ -502,6 +510,103 @@ Eigen::Vector3d CenterPriorResidual(const CenterPrior& prior, const SE3d& frame_
   }
   return (centre - prior.centre) / prior.sigma;
 }
+
+namespace {
+
+// Levenberg-Marquardt on one level from *frame_from_keyframe and
+// *brightness, *evaluation their evaluation (the first one done by the
+// caller), *trial scratch; returns the iterations. The prior enters as
+// weight * n times its squared residual, n the points inside, so that it
+// compares with the mean cost E.
+int MinimizeAtLevel(const LevelContext& context, const TrackerOptions& options,
+                    const CenterPrior& prior, SE3d* frame_from_keyframe,
+                    AffineBrightness* brightness, Evaluation* evaluation, Evaluation* trial) {
+  const int num_params = context.num_params;
+  const bool use_prior = prior.weight > 0.0;
+  auto total_cost = [&](const Evaluation& e, const SE3d& pose) {
+    double cost = e.MeanCost();
+    if (use_prior) cost += prior.weight * CenterPriorResidual(prior, pose).squaredNorm();
+    return cost;
+  };
+  auto normal_equations = [&](Eigen::MatrixXd* h, Eigen::VectorXd* g) {
+    NormalEquations(*evaluation, num_params, h, g);
+    if (!use_prior) return;
+    Eigen::Matrix<double, 3, 6> jacobian;
+    const Eigen::Vector3d r = CenterPriorResidual(prior, *frame_from_keyframe, &jacobian);
+    const double scale = prior.weight * evaluation->num_inside;
+    h->topLeftCorner<6, 6>() += scale * jacobian.transpose() * jacobian;
+    g->head<6>() += scale * jacobian.transpose() * r;
+  };
+  int iterations = 0;
+  double lambda = options.lambda_initial;
+  Eigen::MatrixXd h;
+  Eigen::VectorXd g;
+  normal_equations(&h, &g);
+  for (int iteration = 0; iteration < options.max_iterations_per_level; ++iteration) {
+    Eigen::Matrix<double, kMaxParams, 1> step;
+    ++iterations;
+    if (!SolveDamped(h, g, lambda, &step)) {
+      lambda *= options.lambda_failure_factor;
+      if (lambda > options.lambda_max) break;
+      continue;
+    }
+    const SE3d trial_pose = SE3d::Exp(step.head<6>()) * *frame_from_keyframe;
+    AffineBrightness trial_brightness = *brightness;
+    if (num_params == 8) {
+      trial_brightness.a += step[6];
+      trial_brightness.b += step[7];
+    }
+    Evaluate(context, trial_pose, trial_brightness, trial);
+    const double cost = total_cost(*evaluation, *frame_from_keyframe);
+    const double trial_cost = total_cost(*trial, trial_pose);
+    if (trial->num_inside >= options.min_points_per_level && trial_cost < cost) {
+      *frame_from_keyframe = trial_pose;
+      *brightness = trial_brightness;
+      std::swap(*evaluation, *trial);
+      lambda *= options.lambda_success_factor;
+      if ((cost - trial_cost) < options.min_relative_decrease * cost ||
+          step.head<6>().norm() < options.min_step_norm) {
+        break;
+      }
+      normal_equations(&h, &g);
+    } else {
+      // A rejected step that raises the cost by less than the convergence
+      // threshold means the minimum is reached to within what the linearised
+      // model resolves (its gradients are interpolated central differences,
+      // not the exact slope of the bilinear cost, which differ most at coarse
+      // levels): more damping would only shrink the step towards zero.
+      if (trial->num_inside >= options.min_points_per_level &&
+          trial_cost - cost < options.min_relative_decrease * cost) {
+        break;
+      }
+      lambda *= options.lambda_failure_factor;
+      if (lambda > options.lambda_max) break;
+    }
+  }
+  return iterations;
+}
+
+// The first success criterion of TrackerOptions that `result` (at the finest
+// level used) fails, as a message; empty when it passes them all.
+std::string FailedCriterion(const TrackingResult& result, const TrackerOptions& options) {
+  char reason[160] = "";
+  if (result.good_fraction < options.min_good_fraction) {
+    std::snprintf(reason, sizeof(reason), "good fraction %.2f < %.2f", result.good_fraction,
+                  options.min_good_fraction);
+  } else if (result.point_usage < options.min_point_usage) {
+    std::snprintf(reason, sizeof(reason), "point usage %.2f < %.2f", result.point_usage,
+                  options.min_point_usage);
+  } else if (result.residual_rms > options.max_residual_rms) {
+    std::snprintf(reason, sizeof(reason), "residual %.2f > %.2f", result.residual_rms,
+                  options.max_residual_rms);
+  } else if (!(result.brightness_a >= 1.0 / options.max_brightness_gain &&
+               result.brightness_a <= options.max_brightness_gain)) {
+    std::snprintf(reason, sizeof(reason), "brightness gain %.3f out of range", result.brightness_a);
+  }
+  return reason;
+}
+
+}  // namespace
 
 TrackingResult DirectTracker::Track(const Keyframe& keyframe, const ImagePyramid& frame,
                                     const SE3d& frame_from_keyframe_guess,
@@ -551,68 +656,8 @@ TrackingResult DirectTracker::Track(const Keyframe& keyframe, const ImagePyramid
       return fail("level " + std::to_string(l) + ": only " + std::to_string(evaluation.num_inside) +
                   " points project into the frame");
     }
-    // The prior enters as weight * n times its squared residual, n the
-    // points inside, so that it compares with the mean cost E.
-    const bool use_prior = prior.weight > 0.0;
-    auto total_cost = [&](const Evaluation& e, const SE3d& pose) {
-      double cost = e.MeanCost();
-      if (use_prior) cost += prior.weight * CenterPriorResidual(prior, pose).squaredNorm();
-      return cost;
-    };
-    auto normal_equations = [&](Eigen::MatrixXd* h, Eigen::VectorXd* g) {
-      NormalEquations(evaluation, num_params, h, g);
-      if (!use_prior) return;
-      Eigen::Matrix<double, 3, 6> jacobian;
-      const Eigen::Vector3d r = CenterPriorResidual(prior, frame_from_keyframe, &jacobian);
-      const double scale = prior.weight * evaluation.num_inside;
-      h->topLeftCorner<6, 6>() += scale * jacobian.transpose() * jacobian;
-      g->head<6>() += scale * jacobian.transpose() * r;
-    };
-    double lambda = options_.lambda_initial;
-    Eigen::MatrixXd h;
-    Eigen::VectorXd g;
-    normal_equations(&h, &g);
-    for (int iteration = 0; iteration < options_.max_iterations_per_level; ++iteration) {
-      Eigen::Matrix<double, kMaxParams, 1> step;
-      ++info.iterations;
-      if (!SolveDamped(h, g, lambda, &step)) {
-        lambda *= options_.lambda_failure_factor;
-        if (lambda > options_.lambda_max) break;
-        continue;
-      }
-      const SE3d trial_pose = SE3d::Exp(step.head<6>()) * frame_from_keyframe;
-      AffineBrightness trial_brightness = brightness;
-      if (num_params == 8) {
-        trial_brightness.a += step[6];
-        trial_brightness.b += step[7];
-      }
-      Evaluate(context, trial_pose, trial_brightness, &trial);
-      const double cost = total_cost(evaluation, frame_from_keyframe);
-      const double trial_cost = total_cost(trial, trial_pose);
-      if (trial.num_inside >= options_.min_points_per_level && trial_cost < cost) {
-        frame_from_keyframe = trial_pose;
-        brightness = trial_brightness;
-        std::swap(evaluation, trial);
-        lambda *= options_.lambda_success_factor;
-        if ((cost - trial_cost) < options_.min_relative_decrease * cost ||
-            step.head<6>().norm() < options_.min_step_norm) {
-          break;
-        }
-        normal_equations(&h, &g);
-      } else {
-        // A rejected step that raises the cost by less than the convergence
-        // threshold means the minimum is reached to within what the linearised
-        // model resolves (its gradients are interpolated central differences,
-        // not the exact slope of the bilinear cost, which differ most at coarse
-        // levels): more damping would only shrink the step towards zero.
-        if (trial.num_inside >= options_.min_points_per_level &&
-            trial_cost - cost < options_.min_relative_decrease * cost) {
-          break;
-        }
-        lambda *= options_.lambda_failure_factor;
-        if (lambda > options_.lambda_max) break;
-      }
-    }
+    info.iterations = MinimizeAtLevel(context, options_, prior, &frame_from_keyframe, &brightness,
+                                      &evaluation, &trial);
     if (!IsFinite(frame_from_keyframe) || !std::isfinite(brightness.a) ||
         !std::isfinite(brightness.b)) {
       result.frame_from_keyframe = frame_from_keyframe_guess;
@@ -635,23 +680,8 @@ TrackingResult DirectTracker::Track(const Keyframe& keyframe, const ImagePyramid
     result.num_points = info.num_inside;
   }
   if (!any_level) return fail("no pyramid level has enough points with depth");
-
-  // Success criteria (TrackerOptions), checked at the finest level used.
-  char reason[160] = "";
-  if (result.good_fraction < options_.min_good_fraction) {
-    std::snprintf(reason, sizeof(reason), "good fraction %.2f < %.2f", result.good_fraction,
-                  options_.min_good_fraction);
-  } else if (result.point_usage < options_.min_point_usage) {
-    std::snprintf(reason, sizeof(reason), "point usage %.2f < %.2f", result.point_usage,
-                  options_.min_point_usage);
-  } else if (result.residual_rms > options_.max_residual_rms) {
-    std::snprintf(reason, sizeof(reason), "residual %.2f > %.2f", result.residual_rms,
-                  options_.max_residual_rms);
-  } else if (!(result.brightness_a >= 1.0 / options_.max_brightness_gain &&
-               result.brightness_a <= options_.max_brightness_gain)) {
-    std::snprintf(reason, sizeof(reason), "brightness gain %.3f out of range", result.brightness_a);
-  }
-  if (reason[0] != '\0') {
+  const std::string reason = FailedCriterion(result, options_);
+  if (!reason.empty()) {
     EGO_LOG(kDebug) << "tracking failed: " << reason;
     return fail(reason);
   }
