@@ -30,46 +30,39 @@ namespace ego {
 // of the window holds the gauge, so the correction never moves what lies
 // before the window.
 struct LoopClosureOptions {
-  // On by default since the corrections follow the odometry's own
-  // uncertainty (docs/benchmarks.md, "Loop closure": never worse, better on
-  // the videos where a loop spans a fast turn's error).
-  bool detect_loops = true;       // Off: --no-loop-closure.
-  bool average_rotations = true;  // Off: --no-rotation-averaging.
+  // Search for loops (--no-loop-closure turns it off) and average the
+  // window's rotations when one closes (--no-rotation-averaging). Default
+  // on: the corrections follow the odometry's own uncertainty. Turn off to
+  // see the odometry alone.
+  bool detect_loops = true;
+  bool average_rotations = true;
   // Loops over a keyframe whose rotation an absolute reference corrected
-  // are not used (AddKeyframe), unless absolute_priors is on.
+  // are not used (AddKeyframe), unless absolute_priors is on. Default on.
   bool keep_absolute_corrections = true;
-  // Instead, the absolute references' measurements of keyframe rotations
+  // The absolute references' measurements of keyframe rotations
   // (AddAbsoluteReference: the floor's tilt, a Manhattan frame, whether or
   // not they led to a correction) enter the averaging as priors
-  // (RotationPrior), and loops may cross corrected keyframes.
+  // (RotationPrior), and loops may cross corrected keyframes. Default on;
+  // off leaves the averaging to the edges alone.
   bool absolute_priors = true;
-  // Their sigmas, for the estimator to give them [deg]: a floor's tilt, a
-  // Manhattan frame. Measured on sharp_turns seeds 2, 3, 5 and mixed_day
-  // seed 4 (docs/egomotion.md, "Absolute priors in the averaging"): floors
-  // are noisy (about 1 deg) and their errors repeat from keyframe to
-  // keyframe, so 3 deg; edges at 0.3 deg (with floors at 2-3 deg, edges at
-  // 0.5 deg left 9-15% more rotation error, at 1 deg 33-66% more).
+  // The priors' sigmas [deg]: a floor's tilt (noisy, with errors that repeat
+  // from keyframe to keyframe: default 3) and a Manhattan frame (default
+  // 0.3). Lower a sigma to let that reference pull the window harder.
   double floor_prior_sigma_deg = 3.0;
   double edges_prior_sigma_deg = 0.3;
-  // The references of one kind share an unknown bias over a window (the
-  // averaging estimates it, RotationPrior::offset), so what they all agree
-  // on moves the keyframes only as far as this sigma of the bias lets it
-  // [deg]; how they differ along the window moves them fully. (On
-  // sharp_turns seed 1 the edges of a whole window read 0.66 deg off a
-  // tracking that was right; without the offset the averaging bent the
-  // chain by 0.6 deg at the weakest edge, a fast turn, to meet them.) Off
-  // by default since the averaging window is 30 s and the edges' reference
-  // is formed over 15 keyframes: the offsets then keep out what the edges
-  // know absolutely, and over a minute of sharp_turns and mixed_day the
-  // drift over 30 s is 0.23-0.50x of the engine without loop closure with
-  // them off against 0.29-0.94x with them on (docs/egomotion.md, "Averaging
-  // window").
+  // The references of one kind share an unknown bias over a window, which
+  // the averaging estimates (RotationPrior::offset) with the sigma
+  // prior_offset_sigma_deg [deg]: what they all agree on moves the
+  // keyframes only as far as that sigma lets it; how they differ along the
+  // window moves them fully. Default off: with the 30 s window the offsets
+  // keep out what the edges know absolutely. Turn on when a reference is
+  // biased over a whole window.
   bool prior_offsets = false;
   double prior_offset_sigma_deg = 0.5;
   // Depth-free 2D rotations (EstimatePairwiseRotation) for loops that the
-  // engine's measurement does not give, and between consecutive keyframes.
-  // Off by default: on our benchmarks they are 10-30 times noisier than the
-  // odometry's rotations (docs/egomotion.md, "Loop closure").
+  // engine's measurement does not give (loop_2d), and between consecutive
+  // keyframes (consecutive_edges). Default off: they are much noisier than
+  // the odometry's rotations. Turn on when there is no direct measurement.
   bool loop_2d = false;
   bool consecutive_edges = false;
   double window_s = 10.0;  // Keyframes searched for loops [s].
@@ -77,10 +70,8 @@ struct LoopClosureOptions {
   // and reference among them [s]; at least window_s. Loops are still only
   // searched within window_s (the engine keeps depth maps for that long),
   // but a longer graph lets a loop's correction and the floors' and edges'
-  // priors reach further back: over a minute of sharp_turns and mixed_day,
-  // 30 s roughly halves the drift over 30 s windows that 10 s leaves
-  // (docs/egomotion.md, "Averaging window"). A node costs a pose, its
-  // histogram and its edges, not an image.
+  // priors reach further back. A node costs a pose, its histogram and its
+  // edges, not an image. Default 30.
   double averaging_window_s = 30.0;
   double min_loop_gap_s = 1.5;       // A loop joins keyframes at least this far apart [s].
   double max_view_angle_deg = 30.0;  // Between the optical axes of a loop pair [deg].
@@ -94,13 +85,12 @@ struct LoopClosureOptions {
   // sqrt(odometry_sigma_deg^2 + (f * angle)^2), f = odometry_sigma_per_deg,
   // or fast_turn_sigma_per_deg when the head turned faster than
   // fast_turn_deg_per_s between the two: the odometry errs in proportion to
-  // how far the head turned, and more in fast turns (on sharp_turns and
-  // mixed_day, 0.5% of the angle in RMS below 4 deg a frame and 1.5-2.5%
-  // above; docs/egomotion.md, "Loop closure"). So a loop over a sharp turn
-  // outweighs its chain and a loop over a slow walk does not. A 2D edge has
-  // the larger of its own estimate and min_2d_sigma_deg (the feature noise
-  // model alone is optimistic: matches on a moving walker's view are biased
-  // by parallax and blur). A base sigma of 0 leaves odometry edges out.
+  // how far the head turned, and more in fast turns. So a loop over a sharp
+  // turn outweighs its chain and a loop over a slow walk does not. A 2D edge
+  // has the larger of its own estimate times sigma_2d_factor and
+  // min_2d_sigma_deg (the feature noise model alone is optimistic: matches
+  // on a moving walker's view are biased by parallax and blur). A base
+  // sigma of 0 leaves odometry edges out.
   double odometry_sigma_deg = 0.02;
   double odometry_sigma_per_deg = 0.005;  // [deg / deg of the edge's rotation]
   double fast_turn_deg_per_s = 120.0;     // [deg / s]
@@ -108,9 +98,7 @@ struct LoopClosureOptions {
   // A loop measured by the engine's tracker (the new keyframe against the
   // old one's depth) has the sigma sqrt(direct_loop_sigma_deg^2 +
   // (direct_loop_sigma_per_deg * the angle between the two views)^2): the
-  // less the two views overlap, the worse it is (on sharp_turns, 0.05-0.36
-  // deg off below 10 deg, 0.3-0.9 deg at 11-17 deg, 0.3-2.4 deg at 22-30 deg;
-  // on mixed_day smaller loops are as far off as 0.4 deg).
+  // less the two views overlap, the worse it is.
   double direct_loop_sigma_deg = 0.4;
   // A direct loop is tracked both ways (new keyframe against the old one's
   // depth and back); it is used only when the two rotations agree to this,
@@ -123,23 +111,16 @@ struct LoopClosureOptions {
   double max_loop_sigmas = 3.0;
   // Rotation averaging runs when a loop is accepted whose chain is less
   // certain than the loop by this factor of variance (1: the loop knows
-  // better than the odometry). 0: at every accepted loop, which brings in
-  // the floors' and edges' measurements each time. With the priors' shared
-  // offsets (prior_offsets) 0 is the better choice: it corrects sharp_turns
-  // seeds 1 and 4 and mixed_day seed 5, which 1 left alone; without the
-  // offsets it was worse on mixed_day seeds 2-3, whose tracking is better
-  // than the measurements (docs/egomotion.md, "Absolute priors in the
-  // averaging").
+  // better than the odometry). Default 0: at every accepted loop, which
+  // brings in the floors' and edges' measurements each time. Raise it to
+  // average only when a loop shows drift (e.g. when the tracking is better
+  // than the absolute references).
   double min_chain_to_loop_variance = 0.0;
-  // The oldest keyframe of the window holds the gauge: exactly (0), or
-  // near its rotation before each averaging at this sigma [deg], so that
-  // the absolute priors can also turn the window as a whole. Averaging after
-  // averaging, the window then follows what the priors agree on, their
-  // shared bias included: over a minute of sharp_turns and mixed_day at 0.2
-  // deg (b3c15f8) the drift over 30 s is 0.26-0.51x of the engine without
-  // loop closure, no better than with the gauge fixed (0.26-0.52x), and the
-  // rotation error of sharp_turns seed 1 rises 0.170 -> 0.212 deg
-  // (docs/benchmarks.md, "Loop closure"). Off by default.
+  // The oldest keyframe of the window holds the gauge: exactly (0, the
+  // default), or near its rotation before each averaging at this sigma
+  // [deg], so that the absolute priors can also turn the window as a whole
+  // (the window then follows what the priors agree on, their shared bias
+  // included).
   double gauge_sigma_deg = 0.0;
   double min_2d_sigma_deg = 0.5;
   double sigma_2d_factor = 4.0;  // Applied to the 2D estimate's own sigma [1].
@@ -187,8 +168,7 @@ class LocalLoopCloser {
   // absolute reference (the floor's tilt, the edges' heading) after it was
   // tracked. A loop over such a keyframe compares the loop with a chain that
   // is no longer odometry alone; averaging with the odometry alone would
-  // undo the absolute correction with the loop (on sharp_turns seed 5 it
-  // kept 2.5 deg of error that the floor had halved). So with
+  // undo the absolute correction with the loop. So with
   // `absolute_priors` the references' measurements enter the averaging
   // (`references`, AddAbsoluteReference), and without, such loops are not
   // used while `keep_absolute_corrections` is on.

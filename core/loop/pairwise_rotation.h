@@ -48,10 +48,8 @@ namespace ego {
 // the rotation model's near matches into outliers and biases its rotation.
 // The essential is not fitted at all when the rotation model's inliers are
 // already that fraction of all matches (essential_inliers is then 0).
-// Torr's GRIC was tried first: its per-point model-dimension penalty keeps
-// the rotation model until about a third of the matches are inliers of the
-// essential alone, by which point the rotation is off by about a degree
-// (the 5 cm loop pair of the test).
+// (A GRIC-style model selection keeps the rotation model too long: until the
+// rotation is biased by a baseline's parallax.)
 //
 // Uncertainty: sigma_deg = sqrt(trace(Sigma_R)) in degrees, the RMS angle
 // error, from the Gauss-Newton covariance Sigma = s^2 (J^T J)^-1 of the chosen
@@ -131,11 +129,10 @@ struct RotationCheckOptions {
   double max_disagreement_deg = 2.0;  // Above it the 2D rotation replaces the other [deg].
   // The 2D estimate, to replace: at least this many inliers, a sigma of at
   // most max_sigma_deg, and a disagreement of more than
-  // min_disagreement_sigmas of its sigma. On blurred corridor walls the
-  // essential matrix has 30-80 inliers and a sigma of 0.2-0.6 deg and is
-  // still within 0.5 deg of the truth where the tracker is 3-10 deg off
-  // (corridor_walk seed 3, the 1,800-frame benchmark: 100 inliers and 0.2 deg
-  // let the rotation error grow to 20 deg there, 40 and 0.6 to 10.7).
+  // min_disagreement_sigmas of its sigma. Defaults 40, 0.6 deg and 4: on
+  // blurred plain walls an essential matrix with few inliers and a sigma
+  // of half a degree is still closer to the truth than a tracker on a bent
+  // world. Raise them to replace less often.
   int min_inliers = 40;
   double max_sigma_deg = 0.6;  // [deg]
   double min_disagreement_sigmas = 4.0;
@@ -143,13 +140,10 @@ struct RotationCheckOptions {
   // direction, explains at least this fraction of the essential model's
   // inliers: the matches do not contradict it (a fast yaw trades against a
   // sideways step, and the essential matrix may settle on the other
-  // solution). 0.93, not 0.95: over a minute of sharp_turns seed 3 an
-  // essential matrix 4.2 deg off, with 54 inliers in a 200 deg/s turn,
-  // replaced a tracked rotation 0.07 deg off that explained 0.944 of them;
-  // wrong replacements let through measured 0.87-0.94, right ones 0.28-0.92
-  // (18 on the benchmark videos against ground truth; the highest 0.924, on
-  // street_walk seed 3), and the edges veto the others (EgomotionOptions::
-  // rotation_check_edges_veto_deg). 0 turns the test off [1].
+  // solution). Default 0.93: above the ratios of the right replacements,
+  // below those of most wrong ones (the engine's edges veto the others,
+  // EgomotionOptions::rotation_check_edges_veto_deg). Lower it to veto more
+  // replacements; 0 turns the test off [1].
   double max_checked_inlier_ratio = 0.93;
   // First, given the checked pose's translation (CheckRotation's
   // translation_hint) and a 2D estimate of at least min_posed_inliers
@@ -157,16 +151,13 @@ struct RotationCheckOptions {
   // translation. Fewer than this fraction of the 2D model's contradict it,
   // and the test above is not made: a tracker on a bent world trades a pitch
   // for a step up or down, and its rotation fits the matches only with
-  // another translation (blurred sharp_turns seed 2 after its 345 deg/s
-  // turn: 0.95-0.99 of the inliers at the best translation, 0.73-0.87 at
-  // its own; right tracked rotations 0.92-1.1). With fewer inliers the
-  // matches are too few to judge a pose by (street_walk seed 1: a right
-  // pose at 0.67 of a wrong 2D model's 57). 0 turns it off [1].
+  // another translation. With fewer than min_posed_inliers the matches are
+  // too few to judge a pose by. Defaults 0.9 and 100; 0 turns it off [1].
   double max_posed_inlier_ratio = 0.9;
   int min_posed_inliers = 100;
-  // FAST threshold 10 instead of 20: more corners on smeared and plain walls,
-  // where the check is most needed (on the 1,800-frame blurred benchmark
-  // street_walk seed 1 2.85 -> 1.67 deg, corridor_walk seed 3 23.1 -> 19.5).
+  // The features of the check: as PairwiseRotationOptions but with the
+  // FAST threshold 10 instead of 20, for more corners on smeared and plain
+  // walls, where the check is most needed.
   PairwiseRotationOptions pairwise = [] {
     PairwiseRotationOptions options;
     options.fast_threshold = 10;

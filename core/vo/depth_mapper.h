@@ -150,9 +150,9 @@ struct DepthMapperOptions {
   // V of the priors of FillUnknown [1 / unit^2] (sigma 0.35 at the mean
   // inverse depth of 1, as the random start): the tracker's depth-variance
   // weighting lets them speak mostly for the rotation. They are never fused,
-  // only replaced by a measurement. (1.0 was tried: corridor_walk seed 1,
-  // first 600 frames, 0.42 deg a frame of rotation error after the turn
-  // against 0.06 with 0.125.)
+  // only replaced by a measurement. Default 0.125; a larger variance lets
+  // the priors speak less, and the rotation suffers where they are most of
+  // the map (after a fast turn).
   float fill_variance = 0.125f;
   // Sparse points (InitializeFromPoints) reach gradient pixels within this
   // radius, with V = (points_relative_sigma * d)^2.

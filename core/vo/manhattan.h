@@ -39,12 +39,11 @@ struct LineObservation {
 };
 
 struct ManhattanOptions {
-  // The working image is scaled by it for detection [1]. Edges found at
-  // full size measure the rotation better than at half size: over a minute
-  // of sharp_turns the rotation error of the full engine falls 0.16-0.24
-  // -> 0.10-0.12 deg, for 13 ms a keyframe more (2 ms a frame: LSD on four
-  // times the pixels). Longer edges only (36 or 48 px) lose the blurred
-  // videos' fast turns (docs/egomotion.md, "Rotation from the edges").
+  // The working image is scaled by it for detection [1]. Default 1: edges
+  // found at full size measure the rotation better than at half size, for
+  // four times the pixels to search (about 13 ms a keyframe). Lower it when
+  // keyframes are too slow. Raising min_length_px keeps fewer, longer
+  // edges, which blurred fast turns lack.
   double detect_scale = 1.0;
   double min_length_px = 24.0;     // Shortest edge used, in the working image [px].
   int max_lines = 400;             // The longest ones are kept [lines].
@@ -99,23 +98,23 @@ SO3d NearestManhattanSymmetry(const SO3d& cam_from_manhattan, const SO3d& world_
                               const SO3d& world_from_manhattan);
 
 struct ManhattanCorrectionOptions {
-  // The edges' frame is good to 0.1-0.2 deg on the synthetic videos, so the
-  // whole error beyond the deadband is corrected at once; the deadband is
-  // what the real GoPro clip needs (its edges disagree with the IMU by
-  // 0.4-1 deg: a 0.5 deg deadband doubled its rotation error).
-  // Their mean Manhattan frame is the reference [keyframes]. A fit's error
-  // repeats while the view does; 15 keyframes (3-4 s of a walk with head
-  // turns) see several views: with 5, the absolute priors of the averaging
-  // carried a 0.1 deg error of the reference into the first 20 s of
-  // mixed_day seeds 1-3 (docs/egomotion.md, "Averaging window").
+  // A good edges' frame is accurate to a fraction of a degree, so by
+  // default (gain 1) the whole error beyond the deadband is corrected at
+  // once. The deadband (default 1 deg) keeps out a real scene's edges that
+  // are not quite square; lower it for a scene that is.
+  // The first keyframes' mean Manhattan frame is the reference
+  // [keyframes]. A fit's error repeats while the view does, so the
+  // reference should span several views: default 15 (3-4 s of a walk with
+  // head turns).
   int reference_keyframes = 15;
   double gain = 1.0;          // [1]
   double deadband_deg = 1.0;  // [deg]
   double max_deg = 5.0;       // Farther ones wait for confirmation [deg].
   int confirm_keyframes = 2;  // In a row beyond max_deg, agreeing [keyframes].
   double agree_deg = 2.0;     // Between consecutive ones [deg].
-  // Largest confirmed angle: the GoPro clip has two keyframes in a row
-  // whose edges agree on a frame 37 deg off (a building at an angle) [deg].
+  // Largest confirmed angle: keyframes in a row may agree on a frame far
+  // off, a building at an angle; beyond this they are not taken (default
+  // 20) [deg].
   double confirmed_max_deg = 20.0;
 
   Status Validate() const;

@@ -48,7 +48,7 @@ namespace ego {
 // residual depends on depth yield to those whose gradient is orthogonal to
 // their depth-induced flow. Without that, in forward motion a pitch rate and
 // a tilt of the floor and ceiling inverse depths explain each other and the
-// error feeds on itself (rotation drift on corridor_walk). dr/dd_i is
+// error feeds on itself (rotation drift in a corridor). dr/dd_i is
 // evaluated with the translation t_0 at which a pyramid level starts and held
 // over the level's iterations: evaluated at the iterate, a larger |t| would
 // lower E merely by inflating every sigma_i. egotask measures each residual at the noise floor,
