@@ -6,6 +6,7 @@
 #include <map>
 #include <vector>
 
+#include "core/base/math.h"
 #include "core/geometry/geometry_testing.h"
 
 namespace ego {
@@ -14,7 +15,7 @@ namespace {
 using testing_internal::RandomRotationVector;
 using testing_internal::RandomVector;
 
-constexpr double kDegree = M_PI / 180.0;
+constexpr double kDegree = DegToRad(1.0);
 
 // A walk of keyframes, each tracked from the one before: its true poses, and
 // the poses an odometry puts them at whose relative rotations drift by a

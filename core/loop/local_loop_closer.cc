@@ -5,15 +5,13 @@
 #include <cmath>
 
 #include "core/base/logging.h"
+#include "core/base/math.h"
+#include "core/base/timing.h"
 
 namespace ego {
 namespace {
 
-constexpr double kDegree = M_PI / 180.0;
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+constexpr double kDegree = DegToRad(1.0);
 
 // Angle between the optical axes of two cameras [deg].
 double ViewAngleDeg(const SO3d& world_from_a, const SO3d& world_from_b) {

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <vector>
 
+#include "core/base/math.h"
+
 namespace ego {
 namespace {
 
-constexpr double kDegree = M_PI / 180.0;
+constexpr double kDegree = DegToRad(1.0);
 
 PinholeCamera TestCamera() { return PinholeCamera(640, 480, 420.0, 420.0, 319.5, 239.5); }
 

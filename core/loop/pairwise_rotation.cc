@@ -13,10 +13,12 @@
 #include <random>
 #include <sstream>
 
+#include "core/base/math.h"
+
 namespace ego {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kDegPerRad = RadToDeg(1.0);
 
 Status FailedPrecondition(const std::string& message) {
   return {StatusCode::kFailedPrecondition, message};

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "core/base/math.h"
+#include "core/base/stats.h"
 #include "core/loop/pairwise_rotation.h"
 #include "core/loop/synthetic_views_testing.h"
 
@@ -30,13 +32,8 @@ double CpuMs() {
   return 1e3 * static_cast<double>(now.tv_sec) + 1e-6 * static_cast<double>(now.tv_nsec);
 }
 
-double Median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
-
 ego::SO3d AxisAngle(double angle_deg, const Eigen::Vector3d& axis) {
-  return ego::SO3d::Exp(angle_deg * M_PI / 180.0 * axis.normalized());
+  return ego::SO3d::Exp(ego::DegToRad(angle_deg) * axis.normalized());
 }
 
 }  // namespace
@@ -106,8 +103,8 @@ int main(int argc, char** argv) {
     std::printf("| %s | %s | %d | %d | %.3f | %.3f | %.2f | %.2f | %.2f, %.2f | %.2f |\n",
                 pair.name, ego::PairwiseModelName(result->model), result->matches, result->inliers,
                 ego::AngularDistance(result->b_from_a, truth) * 180.0 / M_PI, result->sigma_deg,
-                Median(feature_ms), Median(estimate_ms), Median(total_ms),
-                *std::min_element(total_ms.begin(), total_ms.end()), Median(cpu_ms));
+                ego::Median(feature_ms), ego::Median(estimate_ms), ego::Median(total_ms),
+                *std::min_element(total_ms.begin(), total_ms.end()), ego::Median(cpu_ms));
   }
   return 0;
 }

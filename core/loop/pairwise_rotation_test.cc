@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "core/base/math.h"
 #include "core/geometry/geometry_testing.h"
 #include "core/loop/synthetic_views_testing.h"
 
@@ -15,7 +16,7 @@ using testing_internal::NumericJacobian;
 using testing_internal::RenderRoom;
 using testing_internal::RenderSky;
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = DegToRad(1.0);
 
 PinholeCamera TestCamera() { return PinholeCamera(640, 480, 480.0, 480.0, 319.5, 239.5); }
 

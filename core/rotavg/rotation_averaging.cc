@@ -15,17 +15,14 @@
 #include <tuple>
 #include <utility>
 
+#include "core/base/math.h"
+#include "core/base/stats.h"
+#include "core/base/timing.h"
+
 namespace ego {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / M_PI;
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const size_t middle = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<long>(middle), values.end());
-  return values[middle];
-}
+constexpr double kDegPerRad = RadToDeg(1.0);
 
 // Lists up to ten camera indices: "3, 7, 9 (3 in all)".
 std::string ListCameras(const std::vector<int>& cameras) {
@@ -755,8 +752,7 @@ StatusOr<RotationAveragingResult> AverageRotations(const std::vector<RelativeRot
     summary.converged = true;
   }
   ReportResiduals(linearisation, options, &result);
-  summary.time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  summary.time_s = SecondsSince(start_time);
   return result;
 }
 

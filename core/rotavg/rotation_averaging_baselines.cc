@@ -17,10 +17,13 @@
 #include <set>
 #include <utility>
 
+#include "core/base/math.h"
+#include "core/base/timing.h"
+
 namespace ego {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kDegPerRad = RadToDeg(1.0);
 
 // The rotation nearest to `matrix` in the Frobenius norm, for any matrix
 // (a least-squares solution may have a negative determinant).
@@ -152,8 +155,7 @@ StatusOr<CeresRotationAveragingResult> CeresRobustRotations(
   result.iterations = static_cast<int>(summary.iterations.size());
   result.converged = summary.termination_type == ceres::CONVERGENCE;
   result.brief_report = summary.BriefReport();
-  result.time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  result.time_s = SecondsSince(start_time);
   return result;
 }
 

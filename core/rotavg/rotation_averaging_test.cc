@@ -7,12 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "core/base/math.h"
 #include "core/rotavg/rotation_averaging_baselines.h"
 
 namespace ego {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = DegToRad(1.0);
 
 SyntheticViewGraph MakeGraph(int num_cameras, double noise_deg, double outlier_fraction,
                              uint32_t seed = 7) {

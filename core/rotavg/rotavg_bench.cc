@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/timing.h"
 #include "core/rotavg/rotation_averaging.h"
 #include "core/rotavg/rotation_averaging_baselines.h"
 
@@ -18,10 +19,6 @@ namespace {
 using ego::RelativeRotation;
 using ego::RotationErrorStats;
 using ego::SO3d;
-
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
 
 void PrintRow(int cameras, size_t edges, double outliers, const char* method,
               const RotationErrorStats& errors, double time_s, const std::string& note) {
@@ -85,7 +82,7 @@ int main(int argc, char** argv) {
 
       auto start = std::chrono::steady_clock::now();
       ego::StatusOr<std::vector<SO3d>> chordal = ego::ChordalL2Rotations(edges, cameras, 0);
-      const double chordal_s = Seconds(start);
+      const double chordal_s = ego::SecondsSince(start);
       if (!chordal.ok()) return Fail(chordal.status());
       PrintRow(cameras, edges.size(), fraction, "chordal L2",
                ego::AlignedRotationErrors(*chordal, truth), chordal_s, "");
@@ -96,7 +93,7 @@ int main(int argc, char** argv) {
       if (!tree.ok()) return Fail(tree.status());
       ego::StatusOr<ego::CeresRotationAveragingResult> ceres =
           ego::CeresRobustRotations(edges, *tree, ego::CeresRotationAveragingOptions());
-      const double ceres_s = Seconds(start);
+      const double ceres_s = ego::SecondsSince(start);
       if (!ceres.ok()) return Fail(ceres.status());
       std::snprintf(note, sizeof(note), "%d it%s", ceres->iterations,
                     ceres->converged ? "" : ", not converged");

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "core/base/parallel.h"
+#include "core/base/random.h"
 
 namespace ego {
 namespace {
@@ -24,15 +25,6 @@ constexpr int kMaxSearchSamples = 240;
 // the homogeneous pixel, i.e. z times the inverse depth].
 constexpr float kMinProjectedZ = 1e-3f;
 constexpr float kDivisionEpsilon = 1e-10f;
-
-// splitmix64: a fixed, portable generator, so the random bootstrap is the
-// same on every platform (std::uniform_real_distribution is not).
-uint64_t SplitMix64(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
 
 float UniformFromHash(uint64_t hash) {
   return static_cast<float>(hash >> 40) * (1.0f / static_cast<float>(1ull << 24));

@@ -10,6 +10,8 @@
 #include <memory>
 #include <vector>
 
+#include "core/base/math.h"
+#include "core/base/stats.h"
 #include "core/camera/pinhole_camera.h"
 #include "core/geometry/se3.h"
 #include "core/geometry/so3.h"
@@ -90,7 +92,7 @@ class Scene {
   Scene() {
     // A wall 3.5 m ahead, turned 15 degrees about the vertical so its depth
     // spans about 3 to 4 m, and a floor 1 m below the camera.
-    const double angle = 15.0 * M_PI / 180.0;
+    const double angle = DegToRad(15.0);
     const Eigen::Vector3d wall_normal(std::sin(angle), 0.0, std::cos(angle));
     planes_.push_back({wall_normal, 3.5, Eigen::Vector3d(std::cos(angle), 0.0, -std::sin(angle)),
                        Eigen::Vector3d::UnitY(), 11});
@@ -148,7 +150,7 @@ constexpr double kUnit = 3.5;
 PinholeCamera TestCamera() { return PinholeCamera(640, 480, 500.0, 500.0, 319.5, 239.5); }
 
 SE3d Pose(double yaw_deg, double pitch_deg, const Eigen::Vector3d& position_m) {
-  const Eigen::Vector3d rotation_vector(pitch_deg * M_PI / 180.0, yaw_deg * M_PI / 180.0, 0.0);
+  const Eigen::Vector3d rotation_vector(DegToRad(pitch_deg), DegToRad(yaw_deg), 0.0);
   return SE3d(SO3d::Exp(rotation_vector), position_m);
 }
 
@@ -175,12 +177,6 @@ View RenderView(const Scene& scene, const SE3d& world_from_cam, uint64_t noise_s
 float TrueInverseDepth(const View& view, int x, int y) {
   const float z = view.depth_m.at<float>(y, x);
   return z > 0.0f ? static_cast<float>(kUnit) / z : 0.0f;
-}
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 1e9;
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
 }
 
 int CountGradientPixels(const Keyframe& keyframe, const DepthMapperOptions& options) {
@@ -218,7 +214,8 @@ ErrorSummary CompareWithTruth(const Keyframe& keyframe, const View& view,
     }
   }
   summary.valid = static_cast<int>(errors.size());
-  summary.median = Median(errors);
+  // No valid pixel: a median no test accepts.
+  summary.median = errors.empty() ? 1e9 : Median(errors);
   summary.within_10 = errors.empty() ? 0.0 : static_cast<double>(within) / errors.size();
   return summary;
 }
@@ -436,6 +433,7 @@ TEST_F(DepthMapperTest, PropagationMatchesTrueDepthOfNewView) {
   EXPECT_LT(summary.median, 0.01);
   EXPECT_GT(summary.within_10, 0.98);
   // Moving towards the scene: every inverse depth grows, so do the variances.
+  ASSERT_FALSE(old_variances.empty());
   EXPECT_GT(Median(new_variances), 1.5 * Median(old_variances));
 }
 
@@ -622,6 +620,7 @@ TEST_F(DepthMapperTest, FilledPriorsAreReplacedByMeasurementsAndNotPropagated) {
       "left half: %d priors, after 8 frames %d measured (median error %.2f %%), %d priors\n",
       priors_left, measured_left, 100.0 * Median(errors), priors_after);
   EXPECT_GT(measured_left, priors_left / 3);
+  ASSERT_FALSE(errors.empty());
   EXPECT_LT(Median(errors), 0.03);
 
   ASSERT_GT(priors_after, 0);

@@ -7,6 +7,8 @@
 #include <random>
 #include <vector>
 
+#include "core/base/math.h"
+
 namespace ego {
 
 Status GroundPlaneOptions::Validate() const {
@@ -62,7 +64,7 @@ std::optional<GroundPlane> FitGroundPlane(const DepthMap& depth, const PinholeCa
                                           const GroundPlaneOptions& options, uint64_t seed) {
   if (depth.empty() || down_in_cam.norm() <= 0.0) return std::nullopt;
   const Eigen::Vector3d down = down_in_cam.normalized();
-  const double min_sin_below = std::sin(options.min_ray_below_deg * M_PI / 180.0);
+  const double min_sin_below = std::sin(DegToRad(options.min_ray_below_deg));
   const double max_relative_variance = options.max_relative_sigma * options.max_relative_sigma;
   std::vector<Eigen::Vector3d> points;
   for (int y = 0; y < depth.height(); ++y) {
@@ -84,7 +86,7 @@ std::optional<GroundPlane> FitGroundPlane(const DepthMap& depth, const PinholeCa
     std::shuffle(points.begin(), points.end(), random);
     points.resize(static_cast<size_t>(options.max_points));
   }
-  const double min_normal_cos = std::cos(options.max_normal_angle_deg * M_PI / 180.0);
+  const double min_normal_cos = std::cos(DegToRad(options.max_normal_angle_deg));
   std::uniform_int_distribution<size_t> pick(0, points.size() - 1);
   Eigen::Vector3d best_normal = down;
   double best_height = 0.0;
@@ -188,7 +190,7 @@ double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }  // namespace
 
 SO3d FloorTiltTracker::Update(const Eigen::Vector3d& floor_down) {
-  constexpr double kRad = M_PI / 180.0;
+  constexpr double kRad = DegToRad(1.0);
   last_measured_turn_.reset();
   if (reference_count_ < options_.reference_floors) {
     reference_ += floor_down.normalized();

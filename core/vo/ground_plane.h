@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "core/base/math.h"
 #include "core/base/status.h"
 #include "core/camera/pinhole_camera.h"
 #include "core/geometry/so3.h"
@@ -104,8 +105,8 @@ class FloorTiltTracker {
  public:
   explicit FloorTiltTracker(const FloorTiltOptions& options)
       : options_(options),
-        gate_(options.max_deg * M_PI / 180.0, options.confirm_floors,
-              options.confirmed_max_deg * M_PI / 180.0) {}
+        gate_(DegToRad(options.max_deg), options.confirm_floors,
+              DegToRad(options.confirmed_max_deg)) {}
 
   // The world rotation for the next keyframe from the floor normal
   // `floor_down` (in the world, through the keyframe's estimated rotation;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/base/math.h"
+
 namespace ego {
 namespace {
 
@@ -34,7 +36,7 @@ void AddPlane(const PinholeCamera& camera, const Eigen::Vector3d& normal, double
 }
 
 Eigen::Vector3d Tilted(double pitch_deg) {
-  const double a = pitch_deg * M_PI / 180.0;
+  const double a = DegToRad(pitch_deg);
   // The camera pitched down by a: gravity (world down) seen in the camera.
   return Eigen::Vector3d(0.0, std::cos(a), std::sin(a));
 }
@@ -66,7 +68,7 @@ TEST(GroundPlane, PrefersTheFloorToAWallAndATableAboveIt) {
       FitGroundPlane(depth, camera, down_guess, GroundPlaneOptions(), 7);
   ASSERT_TRUE(plane.has_value());
   EXPECT_NEAR(plane->height, 1.5, 1e-3);
-  EXPECT_GT(plane->normal_in_cam.dot(down), std::cos(0.1 * M_PI / 180.0));
+  EXPECT_GT(plane->normal_in_cam.dot(down), std::cos(DegToRad(0.1)));
 }
 
 TEST(GroundPlane, NothingWithoutAFloor) {
@@ -86,46 +88,42 @@ TEST(GroundPlane, TiltCorrectionTurnsTheFloorTowardsTheReference) {
   const Eigen::Vector3d reference(0.0, 0.0, -2.0);  // Down, not unit.
   // The camera's world rotation is tilted 3 deg about x (and yawed, which
   // the floor cannot see): its floor normal in the world is off by 3 deg.
-  const SO3d tilt_error = SO3d::Exp(Eigen::Vector3d(3.0 * M_PI / 180.0, 0.0, 0.0));
+  const SO3d tilt_error = SO3d::Exp(Eigen::Vector3d(DegToRad(3.0), 0.0, 0.0));
   const SO3d yaw = SO3d::Exp(Eigen::Vector3d(0.0, 0.0, 0.7));
   const Eigen::Vector3d measured =
       (tilt_error * yaw).matrix() * (yaw.inverse().matrix() * reference.normalized());
-  const SO3d full = FloorTiltCorrection(measured, reference, 1.0, 0.0, 5.0 * M_PI / 180.0);
+  const SO3d full = FloorTiltCorrection(measured, reference, 1.0, 0.0, DegToRad(5.0));
   EXPECT_NEAR((full.matrix() * measured).dot(reference.normalized()), 1.0, 1e-12);
   // The correction is about a horizontal axis only, and undoes the error.
   EXPECT_NEAR(full.Log().dot(reference.normalized()), 0.0, 1e-12);
   EXPECT_LT((full * tilt_error).Log().norm(), 1e-9);
   // A gain turns part of the way.
-  const SO3d part = FloorTiltCorrection(measured, reference, 0.3, 0.0, 5.0 * M_PI / 180.0);
-  EXPECT_NEAR(part.Log().norm() * 180.0 / M_PI, 0.9, 1e-9);
+  const SO3d part = FloorTiltCorrection(measured, reference, 0.3, 0.0, DegToRad(5.0));
+  EXPECT_NEAR(RadToDeg(part.Log().norm()), 0.9, 1e-9);
   const double left_deg =
       std::acos(std::clamp((part.matrix() * measured).dot(reference.normalized()), -1.0, 1.0)) *
       180.0 / M_PI;
   EXPECT_NEAR(left_deg, 2.1, 1e-6);
   // A deadband (the floor's own noise) is not corrected: 3 deg with 1 deg
   // of deadband and a full gain leaves 1 deg; 3 deg within 4 is left alone.
-  const SO3d beyond =
-      FloorTiltCorrection(measured, reference, 1.0, 1.0 * M_PI / 180.0, 5.0 * M_PI / 180.0);
-  EXPECT_NEAR(beyond.Log().norm() * 180.0 / M_PI, 2.0, 1e-9);
-  EXPECT_LT(FloorTiltCorrection(measured, reference, 1.0, 4.0 * M_PI / 180.0, 5.0 * M_PI / 180.0)
-                .Log()
-                .norm(),
-            1e-15);
+  const SO3d beyond = FloorTiltCorrection(measured, reference, 1.0, DegToRad(1.0), DegToRad(5.0));
+  EXPECT_NEAR(RadToDeg(beyond.Log().norm()), 2.0, 1e-9);
+  EXPECT_LT(
+      FloorTiltCorrection(measured, reference, 1.0, DegToRad(4.0), DegToRad(5.0)).Log().norm(),
+      1e-15);
   // Beyond the limit (a ramp, a wall taken for the floor), and when already
   // aligned: nothing.
-  EXPECT_LT(FloorTiltCorrection(measured, reference, 0.3, 0.0, 2.0 * M_PI / 180.0).Log().norm(),
-            1e-15);
-  EXPECT_LT(FloorTiltCorrection(reference, reference, 0.3, 0.0, 5.0 * M_PI / 180.0).Log().norm(),
-            1e-15);
+  EXPECT_LT(FloorTiltCorrection(measured, reference, 0.3, 0.0, DegToRad(2.0)).Log().norm(), 1e-15);
+  EXPECT_LT(FloorTiltCorrection(reference, reference, 0.3, 0.0, DegToRad(5.0)).Log().norm(), 1e-15);
 }
 
 // Down tilted by `deg` about the world x axis (z up: down is -z).
 Eigen::Vector3d DownTilted(double deg) {
-  return SO3d::Exp(Eigen::Vector3d(deg * M_PI / 180.0, 0.0, 0.0)).matrix() *
+  return SO3d::Exp(Eigen::Vector3d(DegToRad(deg), 0.0, 0.0)).matrix() *
          Eigen::Vector3d(0.0, 0.0, -1.0);
 }
 
-double AngleDeg(const SO3d& rotation) { return rotation.Log().norm() * 180.0 / M_PI; }
+double AngleDeg(const SO3d& rotation) { return RadToDeg(rotation.Log().norm()); }
 
 TEST(GroundPlane, FloorTiltTrackerCorrectsAConfirmedLargeTilt) {
   FloorTiltOptions options;  // Reference of 5, gain 0.3, deadband 1.5, gate 5, confirm 3.
@@ -171,7 +169,7 @@ TEST(GroundPlane, FloorTiltTrackerCorrectsAConfirmedLargeTilt) {
     if (AngleDeg(correction) > 0.0) ++corrections;
     // About the tilt's own axis, back towards the reference.
     EXPECT_LT(std::abs(correction.Log().y()) + std::abs(correction.Log().z()), 1e-12);
-    world_tilt += correction.Log().x() * 180.0 / M_PI;
+    world_tilt += RadToDeg(correction.Log().x());
   }
   EXPECT_GE(corrections, 5);
   EXPECT_LE(std::abs(world_tilt), 1.51);  // Converging geometrically.

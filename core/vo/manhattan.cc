@@ -7,10 +7,12 @@
 #include <cmath>
 #include <random>
 
+#include "core/base/math.h"
+
 namespace ego {
 namespace {
 
-constexpr double kRad = M_PI / 180.0;
+constexpr double kRad = DegToRad(1.0);
 
 // The 24 proper rotations that permute and flip the coordinate axes.
 const std::vector<Eigen::Matrix3d>& AxisSymmetries() {

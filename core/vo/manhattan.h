@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/math.h"
 #include "core/base/status.h"
 #include "core/camera/pinhole_camera.h"
 #include "core/geometry/so3.h"
@@ -133,8 +134,8 @@ class ManhattanTracker {
  public:
   explicit ManhattanTracker(const ManhattanCorrectionOptions& options)
       : options_(options),
-        gate_(options.max_deg * M_PI / 180.0, options.confirm_keyframes,
-              options.confirmed_max_deg * M_PI / 180.0) {}
+        gate_(DegToRad(options.max_deg), options.confirm_keyframes,
+              DegToRad(options.confirmed_max_deg)) {}
 
   // The world rotation (applied on the left) for a keyframe whose estimated
   // rotation is `world_from_cam` and whose edges gave `cam_from_manhattan`:

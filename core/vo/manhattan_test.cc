@@ -6,10 +6,12 @@
 #include <cmath>
 #include <random>
 
+#include "core/base/math.h"
+
 namespace ego {
 namespace {
 
-constexpr double kRad = M_PI / 180.0;
+constexpr double kRad = DegToRad(1.0);
 
 double AngleDeg(const SO3d& a, const SO3d& b) { return (a * b.inverse()).Log().norm() / kRad; }
 

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "core/base/logging.h"
+#include "core/base/math.h"
 
 namespace ego {
 namespace {
@@ -400,7 +401,7 @@ Status TrackerOptions::Validate() const {
 
 std::string TrackingResult::BriefReport() const {
   const Eigen::Vector3d& t = frame_from_keyframe.translation();
-  const double angle_deg = frame_from_keyframe.rotation().Log().norm() * 180.0 / M_PI;
+  const double angle_deg = RadToDeg(frame_from_keyframe.rotation().Log().norm());
   char buffer[320];
   std::snprintf(buffer, sizeof(buffer),
                 "%s: t=(%.4f %.4f %.4f) rot=%.3f deg a=%.3f b=%.2f rms=%.2f good=%.2f "

@@ -12,6 +12,8 @@
 #include <random>
 #include <vector>
 
+#include "core/base/math.h"
+
 namespace ego {
 namespace {
 
@@ -133,7 +135,7 @@ struct PoseError {
 
 PoseError ErrorOf(const SE3d& estimate, const SE3d& truth) {
   const SE3d difference = estimate * truth.inverse();
-  return {difference.translation().norm(), difference.rotation().Log().norm() * 180.0 / M_PI};
+  return {difference.translation().norm(), RadToDeg(difference.rotation().Log().norm())};
 }
 
 SE3d Motion(const Eigen::Vector3d& translation, const Eigen::Vector3d& axis, double degrees) {
