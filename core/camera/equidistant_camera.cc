@@ -1,9 +1,10 @@
 #include "core/camera/equidistant_camera.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <numbers>
+
+#include "core/base/check.h"
 
 namespace ego {
 namespace {
@@ -56,7 +57,7 @@ double FindMaxTheta(const Polynomial& poly) {
 
 EquidistantCamera::EquidistantCamera(int width, int height, const Params& params)
     : width_(width), height_(height), params_(params) {
-  assert(width > 0 && height > 0 && params[0] > 0 && params[1] > 0);
+  EGO_CHECK(width > 0 && height > 0 && params[0] > 0 && params[1] > 0);
   const Polynomial poly = PolynomialOf(params_);
   max_theta_ = FindMaxTheta(poly);
   max_theta_d_ = poly.Value(max_theta_);

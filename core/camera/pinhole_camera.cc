@@ -1,7 +1,8 @@
 #include "core/camera/pinhole_camera.h"
 
-#include <cassert>
 #include <cmath>
+
+#include "core/base/check.h"
 
 namespace ego {
 
@@ -10,7 +11,7 @@ PinholeCamera::PinholeCamera(int width, int height, double fx, double fy, double
 
 PinholeCamera::PinholeCamera(int width, int height, const Params& params)
     : width_(width), height_(height), params_(params) {
-  assert(width > 0 && height > 0 && params[0] > 0 && params[1] > 0);
+  EGO_CHECK(width > 0 && height > 0 && params[0] > 0 && params[1] > 0);
 }
 
 bool PinholeCamera::Project(const Eigen::Vector3d& point_in_cam, Eigen::Vector2d* pixel,

@@ -1,10 +1,10 @@
 #include "core/camera/radtan_camera.h"
 
 #include <Eigen/LU>
-#include <cassert>
 #include <cmath>
 #include <numbers>
 
+#include "core/base/check.h"
 #include "core/camera/pinhole_camera.h"
 
 namespace ego {
@@ -51,7 +51,7 @@ RadTanCamera::RadTanCamera(int width, int height, const Params& params)
       height_(height),
       params_(params),
       max_valid_radius_(FindMaxValidRadius(params[4], params[5], params[8])) {
-  assert(width > 0 && height > 0 && params[0] > 0 && params[1] > 0);
+  EGO_CHECK(width > 0 && height > 0 && params[0] > 0 && params[1] > 0);
 }
 
 Eigen::Vector2d RadTanCamera::Distort(const Eigen::Vector2d& undistorted,

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
+#include "core/base/check.h"
+
 namespace ego {
 namespace {
 
@@ -92,7 +94,7 @@ StatusOr<Undistorter> Undistorter::Create(const CameraModel& source,
 }
 
 void Undistorter::Apply(const cv::Mat& src, cv::Mat* dst) const {
-  assert(src.cols == source_.width() && src.rows == source_.height());
+  EGO_CHECK(src.cols == source_.width() && src.rows == source_.height());
   cv::remap(src, *dst, map_xy_, map_a_, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
 }
 

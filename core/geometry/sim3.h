@@ -1,8 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <cassert>
 
+#include "core/base/check.h"
 #include "core/geometry/se3.h"
 #include "core/geometry/so3.h"
 
@@ -48,7 +48,7 @@ class Sim3d {
   Sim3d() : translation_(Eigen::Vector3d::Zero()) {}
   Sim3d(double scale, const SO3d& rotation, const Eigen::Vector3d& translation)
       : scale_(scale), rotation_(rotation), translation_(translation) {
-    assert(scale > 0.0 && "Sim3d needs a positive scale");
+    EGO_CHECK(scale > 0.0 && "Sim3d needs a positive scale");
   }
   // The rigid transform as a similarity of scale 1.
   explicit Sim3d(const SE3d& rigid)
@@ -99,7 +99,7 @@ class Sim3d {
 
   double scale() const { return scale_; }
   void set_scale(double scale) {
-    assert(scale > 0.0 && "Sim3d needs a positive scale");
+    EGO_CHECK(scale > 0.0 && "Sim3d needs a positive scale");
     scale_ = scale;
   }
   const SO3d& rotation() const { return rotation_; }

@@ -1,8 +1,9 @@
 #include "core/geometry/so3.h"
 
 #include <Eigen/SVD>
-#include <cassert>
 #include <cmath>
+
+#include "core/base/check.h"
 
 namespace ego {
 namespace {
@@ -57,12 +58,12 @@ double JlInverseCoefficient(double theta) {
 
 SO3d::SO3d(const Eigen::Quaterniond& quaternion) : quaternion_(quaternion) {
   const double norm = quaternion_.norm();
-  assert(norm > 1e-12 && "SO3d needs a non-zero quaternion");
+  EGO_CHECK(norm > 1e-12 && "SO3d needs a non-zero quaternion");
   quaternion_.coeffs() /= norm;
 }
 
 SO3d SO3d::FromMatrix(const Eigen::Matrix3d& matrix) {
-  assert(matrix.determinant() > 0.0 && "SO3d::FromMatrix needs a positive determinant");
+  EGO_CHECK(matrix.determinant() > 0.0 && "SO3d::FromMatrix needs a positive determinant");
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(matrix, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d sign = Eigen::Matrix3d::Identity();
   sign(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0 ? -1.0 : 1.0;

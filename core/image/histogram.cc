@@ -1,8 +1,9 @@
 #include "core/image/histogram.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
+
+#include "core/base/check.h"
 
 namespace ego {
 namespace {
@@ -13,8 +14,8 @@ constexpr double kFloor = 1e-6;
 }  // namespace
 
 IntensityHistogram ComputeHistogram(const cv::Mat& image, int step) {
-  assert(image.type() == CV_8UC1 || image.type() == CV_32FC1);
-  assert(step >= 1);
+  EGO_CHECK(image.type() == CV_8UC1 || image.type() == CV_32FC1);
+  EGO_CHECK(step >= 1);
   std::array<double, IntensityHistogram::kBins> counts{};
   double total = 0.0;
   for (int y = 0; y < image.rows; y += step) {

@@ -2,7 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <cassert>
+#include "core/base/check.h"
 
 namespace ego {
 namespace {
@@ -79,8 +79,8 @@ PinholeCamera ImagePyramid::CameraAtLevel(const PinholeCamera& camera, int level
 
 ImagePyramid::ImagePyramid(const cv::Mat& image, const PinholeCamera& camera,
                            const ImagePyramidOptions& options) {
-  assert(image.cols == camera.width() && image.rows == camera.height());
-  assert(image.type() == CV_8UC1 || image.type() == CV_32FC1);
+  EGO_CHECK(image.cols == camera.width() && image.rows == camera.height());
+  EGO_CHECK(image.type() == CV_8UC1 || image.type() == CV_32FC1);
   cv::Mat intensity;
   if (image.type() == CV_32FC1) {
     intensity = image.clone();

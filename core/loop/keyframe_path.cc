@@ -1,13 +1,13 @@
 #include "core/loop/keyframe_path.h"
 
-#include <cassert>
+#include "core/base/check.h"
 
 namespace ego {
 
 std::vector<int> TurnKeyframePath(const std::map<int, int>& parent_of,
                                   const std::map<int, SO3d>& new_rotations,
                                   std::map<int, Sim3d>* world_from_keyframe) {
-  assert(world_from_keyframe != nullptr);
+  EGO_CHECK(world_from_keyframe != nullptr);
   std::vector<int> moved;
   if (new_rotations.empty()) return moved;
   // The poses before this correction of every keyframe changed so far.

@@ -7,12 +7,12 @@
 #include <opencv2/features2d.hpp>
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <sstream>
 
+#include "core/base/check.h"
 #include "core/base/math.h"
 
 namespace ego {
@@ -448,7 +448,7 @@ const char* PairwiseModelName(PairwiseRotation::Model model) {
 
 PairwiseFeatures ExtractPairwiseFeatures(const cv::Mat& gray,
                                          const PairwiseRotationOptions& options) {
-  assert(gray.type() == CV_8UC1);
+  EGO_CHECK(gray.type() == CV_8UC1);
   PairwiseFeatures features;
   cv::Ptr<cv::ORB> orb = cv::ORB::create(
       options.max_features, static_cast<float>(options.pyramid_scale), options.pyramid_levels, 31,

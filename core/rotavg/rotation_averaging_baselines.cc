@@ -8,7 +8,6 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
-#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -17,6 +16,7 @@
 #include <set>
 #include <utility>
 
+#include "core/base/check.h"
 #include "core/base/math.h"
 #include "core/base/timing.h"
 
@@ -254,7 +254,7 @@ StatusOr<SyntheticViewGraph> MakeSyntheticViewGraph(const SyntheticViewGraphOpti
 
 RotationErrorStats AlignedRotationErrors(const std::vector<SO3d>& estimate,
                                          const std::vector<SO3d>& truth) {
-  assert(estimate.size() == truth.size() && !truth.empty());
+  EGO_CHECK(estimate.size() == truth.size() && !truth.empty());
   const size_t n = truth.size();
   std::vector<SO3d> offsets(n);
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();

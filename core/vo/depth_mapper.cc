@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
+#include "core/base/check.h"
 #include "core/base/parallel.h"
 #include "core/base/random.h"
 
@@ -668,11 +668,11 @@ std::string UpdateStats::BriefReport() const {
 }
 
 DepthMapper::DepthMapper(const DepthMapperOptions& options) : options_(options) {
-  assert(options_.Validate().ok() && "invalid DepthMapperOptions");
+  EGO_CHECK(options_.Validate().ok() && "invalid DepthMapperOptions");
 }
 
 void DepthMapper::InitializeRandom(Keyframe* keyframe, uint64_t seed) const {
-  assert(keyframe != nullptr && keyframe->pyramid != nullptr);
+  EGO_CHECK(keyframe != nullptr && keyframe->pyramid != nullptr);
   const ImageLevel& level = keyframe->pyramid->level(0);
   const int width = level.intensity.cols;
   const int height = level.intensity.rows;
@@ -694,11 +694,11 @@ void DepthMapper::InitializeRandom(Keyframe* keyframe, uint64_t seed) const {
 }
 
 int DepthMapper::FillUnknown(Keyframe* keyframe, float inverse_depth) const {
-  assert(keyframe != nullptr && keyframe->pyramid != nullptr && inverse_depth > 0.0f);
+  EGO_CHECK(keyframe != nullptr && keyframe->pyramid != nullptr && inverse_depth > 0.0f);
   const ImageLevel& level = keyframe->pyramid->level(0);
   const int width = level.intensity.cols;
   const int height = level.intensity.rows;
-  assert(keyframe->depth.width() == width && keyframe->depth.height() == height);
+  EGO_CHECK(keyframe->depth.width() == width && keyframe->depth.height() == height);
   const float min_grad_sq = options_.min_gradient * options_.min_gradient;
   int filled = 0;
   for (int y = kBorder; y < height - kBorder; ++y) {
@@ -715,7 +715,7 @@ int DepthMapper::FillUnknown(Keyframe* keyframe, float inverse_depth) const {
 }
 
 int DepthMapper::CountGradientPixels(const Keyframe& keyframe) const {
-  assert(keyframe.pyramid != nullptr);
+  EGO_CHECK(keyframe.pyramid != nullptr);
   const ImageLevel& level = keyframe.pyramid->level(0);
   const float min_grad_sq = options_.min_gradient * options_.min_gradient;
   int count = 0;
@@ -731,7 +731,7 @@ int DepthMapper::CountGradientPixels(const Keyframe& keyframe) const {
 void DepthMapper::InitializeFromPoints(
     Keyframe* keyframe,
     const std::vector<std::pair<Eigen::Vector2d, double>>& pixel_and_inverse_depth) const {
-  assert(keyframe != nullptr && keyframe->pyramid != nullptr);
+  EGO_CHECK(keyframe != nullptr && keyframe->pyramid != nullptr);
   const ImageLevel& level = keyframe->pyramid->level(0);
   const int width = level.intensity.cols;
   const int height = level.intensity.rows;
@@ -779,7 +779,7 @@ void DepthMapper::InitializeFromPoints(
 UpdateStats DepthMapper::Update(Keyframe* keyframe, const ImagePyramid& frame,
                                 const SE3d& frame_from_keyframe) const {
   const auto start_time = std::chrono::steady_clock::now();
-  assert(keyframe != nullptr && keyframe->pyramid != nullptr);
+  EGO_CHECK(keyframe != nullptr && keyframe->pyramid != nullptr);
   const ImageLevel& keyframe_level = keyframe->pyramid->level(0);
   const ImageLevel& frame_level = frame.level(0);
   DepthMap& map = keyframe->depth;
@@ -854,8 +854,8 @@ UpdateStats DepthMapper::Update(Keyframe* keyframe, const ImagePyramid& frame,
 
 void DepthMapper::Propagate(const Keyframe& old_keyframe, const SE3d& new_from_old,
                             Keyframe* new_keyframe) const {
-  assert(old_keyframe.pyramid != nullptr && new_keyframe != nullptr &&
-         new_keyframe->pyramid != nullptr);
+  EGO_CHECK(old_keyframe.pyramid != nullptr && new_keyframe != nullptr &&
+            new_keyframe->pyramid != nullptr);
   const ImageLevel& old_level = old_keyframe.pyramid->level(0);
   const ImageLevel& new_level = new_keyframe->pyramid->level(0);
   const DepthMap& old_map = old_keyframe.depth;
@@ -939,7 +939,7 @@ void DepthMapper::Propagate(const Keyframe& old_keyframe, const SE3d& new_from_o
 }
 
 void DepthMapper::Regularize(Keyframe* keyframe) const {
-  assert(keyframe != nullptr && keyframe->pyramid != nullptr);
+  EGO_CHECK(keyframe != nullptr && keyframe->pyramid != nullptr);
   FillHoles(options_, keyframe->pyramid->level(0), &keyframe->depth);
   Smooth(options_, /*remove_occlusions=*/false, &keyframe->depth);
 }

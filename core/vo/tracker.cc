@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "core/base/check.h"
 #include "core/base/logging.h"
 #include "core/base/math.h"
 
@@ -447,7 +448,7 @@ bool ComputePhotometricResidual(const ImageLevel& frame_level,
 }
 
 DirectTracker::DirectTracker(const TrackerOptions& options) : options_(options) {
-  assert(options_.Validate().ok());
+  EGO_CHECK(options_.Validate().ok());
 }
 
 int DirectTracker::NumPoints(int level) const {
@@ -457,7 +458,7 @@ int DirectTracker::NumPoints(int level) const {
 
 void DirectTracker::BuildPoints(const Keyframe& keyframe, PointScratch* scratch,
                                 KeyframePoints* out) const {
-  assert(scratch != nullptr && out != nullptr);
+  EGO_CHECK(scratch != nullptr && out != nullptr);
   out->keyframe_id = keyframe.id;
   const int num_levels =
       keyframe.pyramid ? std::min(keyframe.pyramid->num_levels(), options_.coarsest_level + 1) : 0;
@@ -472,8 +473,8 @@ void DirectTracker::BuildPoints(const Keyframe& keyframe, PointScratch* scratch,
   }
   if (num_levels == 0 || keyframe.depth.empty()) return;
   const ImagePyramid& pyramid = *keyframe.pyramid;
-  assert(keyframe.depth.width() == pyramid.level(0).intensity.cols &&
-         keyframe.depth.height() == pyramid.level(0).intensity.rows);
+  EGO_CHECK(keyframe.depth.width() == pyramid.level(0).intensity.cols &&
+            keyframe.depth.height() == pyramid.level(0).intensity.rows);
   scratch->inverse_depth.resize(static_cast<size_t>(num_levels));
   scratch->variance.resize(static_cast<size_t>(num_levels));
   FinestDepthGrid(keyframe.depth, &scratch->inverse_depth[0], &scratch->variance[0]);
@@ -496,7 +497,7 @@ void DirectTracker::SetKeyframe(const Keyframe& keyframe) {
 }
 
 void DirectTracker::SwapKeyframePoints(KeyframePoints* points) {
-  assert(points != nullptr);
+  EGO_CHECK(points != nullptr);
   std::swap(cached_, *points);
 }
 
@@ -626,7 +627,7 @@ TrackingResult DirectTracker::Track(const Keyframe& keyframe, const ImagePyramid
   };
   if (!keyframe.pyramid) return fail("keyframe has no image");
   if (keyframe.id != cached_.keyframe_id || cached_.levels.empty()) SetKeyframe(keyframe);
-  assert(frame.level(0).intensity.size() == keyframe.pyramid->level(0).intensity.size());
+  EGO_CHECK(frame.level(0).intensity.size() == keyframe.pyramid->level(0).intensity.size());
 
   const int coarsest = std::min({options_.coarsest_level, frame.num_levels() - 1,
                                  static_cast<int>(cached_.levels.size()) - 1});
