@@ -2,7 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <cassert>
+#include "core/base/check.h"
 
 namespace ego {
 namespace {
@@ -54,12 +54,9 @@ cv::Mat HalfSize(const cv::Mat& image) {
 
 }  // namespace
 
-bool ImagePyramidOptions::Check(std::string* why) const {
-  if (levels < 1 || levels > 10) {
-    *why = "pyramid levels must be 1 to 10";
-    return false;
-  }
-  return true;
+Status ImagePyramidOptions::Validate() const {
+  if (levels < 1 || levels > 10) return InvalidArgumentError("pyramid levels must be 1 to 10");
+  return Status::Ok();
 }
 
 PinholeCamera ImagePyramid::CameraAtLevel(const PinholeCamera& camera, int level) {
@@ -82,8 +79,8 @@ PinholeCamera ImagePyramid::CameraAtLevel(const PinholeCamera& camera, int level
 
 ImagePyramid::ImagePyramid(const cv::Mat& image, const PinholeCamera& camera,
                            const ImagePyramidOptions& options) {
-  assert(image.cols == camera.width() && image.rows == camera.height());
-  assert(image.type() == CV_8UC1 || image.type() == CV_32FC1);
+  EGO_CHECK(image.cols == camera.width() && image.rows == camera.height());
+  EGO_CHECK(image.type() == CV_8UC1 || image.type() == CV_32FC1);
   cv::Mat intensity;
   if (image.type() == CV_32FC1) {
     intensity = image.clone();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "core/base/math.h"
 #include "core/geometry/geometry_testing.h"
 #include "core/loop/synthetic_views_testing.h"
 
@@ -15,7 +16,7 @@ using testing_internal::NumericJacobian;
 using testing_internal::RenderRoom;
 using testing_internal::RenderSky;
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = DegToRad(1.0);
 
 PinholeCamera TestCamera() { return PinholeCamera(640, 480, 480.0, 480.0, 319.5, 239.5); }
 
@@ -135,9 +136,8 @@ TEST(PairwiseRotation, ErrorsInsteadOfGarbage) {
 
   PairwiseRotationOptions options;
   options.ransac_threshold_px = 0.0;
-  std::string why;
-  EXPECT_FALSE(options.Check(&why));
-  EXPECT_NE(why.find("ransac_threshold_px"), std::string::npos);
+  EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(options.Validate().message().find("ransac_threshold_px"), std::string::npos);
   result = EstimatePairwiseRotation(textured, textured, camera, options);
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.status().code(), StatusCode::kInvalidArgument);
@@ -202,8 +202,7 @@ TEST(CheckRotation, ReplacesATrackedRotationThatTurnedAway) {
   const SE3d world_from_b(world_from_a.rotation() * AxisAngle(12.0, {0.2, 1.0, 0.0}),
                           world_from_a.translation() + Eigen::Vector3d(0.35, 0.05, 0.2));
   const RotationCheckOptions options;
-  std::string why;
-  ASSERT_TRUE(options.Check(&why)) << why;
+  ASSERT_TRUE(options.Validate().ok()) << options.Validate().message();
   const PairwiseFeatures a = ExtractPairwiseFeatures(RenderRoom(camera, world_from_a), {});
   const PairwiseFeatures b = ExtractPairwiseFeatures(RenderRoom(camera, world_from_b), {});
   const SO3d truth = BFromA(world_from_a.rotation(), world_from_b.rotation());
@@ -290,17 +289,17 @@ TEST(CheckRotation, ReplacesATrackedRotationThatTurnedAway) {
 
   RotationCheckOptions invalid = options;
   invalid.min_inliers = 0;
-  EXPECT_FALSE(invalid.Check(&why));
-  EXPECT_NE(why.find("rotation check"), std::string::npos);
+  EXPECT_EQ(invalid.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(invalid.Validate().message().find("rotation check"), std::string::npos);
   invalid = options;
   invalid.min_disagreement_sigmas = -1.0;
-  EXPECT_FALSE(invalid.Check(&why));
+  EXPECT_EQ(invalid.Validate().code(), StatusCode::kInvalidArgument);
   invalid = options;
   invalid.max_posed_inlier_ratio = -0.5;
-  EXPECT_FALSE(invalid.Check(&why));
+  EXPECT_EQ(invalid.Validate().code(), StatusCode::kInvalidArgument);
   invalid = options;
   invalid.min_posed_inliers = -1;
-  EXPECT_FALSE(invalid.Check(&why));
+  EXPECT_EQ(invalid.Validate().code(), StatusCode::kInvalidArgument);
 }
 
 }  // namespace

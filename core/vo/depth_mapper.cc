@@ -4,13 +4,14 @@
 
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
+#include "core/base/check.h"
 #include "core/base/parallel.h"
+#include "core/base/random.h"
 
 namespace ego {
 namespace {
@@ -18,21 +19,12 @@ namespace {
 // Pixels this close to the border never carry a hypothesis: the central
 // differences and the stereo descriptor need room around them.
 constexpr int kBorder = 3;
-// Longest epipolar walk in samples (Check() keeps the options within it).
+// Longest epipolar walk in samples (Validate() keeps the options within it).
 constexpr int kMaxSearchSamples = 240;
 // A projected point must lie this far in front of the camera [map units of
 // the homogeneous pixel, i.e. z times the inverse depth].
 constexpr float kMinProjectedZ = 1e-3f;
 constexpr float kDivisionEpsilon = 1e-10f;
-
-// splitmix64: a fixed, portable generator, so the random bootstrap is the
-// same on every platform (std::uniform_real_distribution is not).
-uint64_t SplitMix64(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
 
 float UniformFromHash(uint64_t hash) {
   return static_cast<float>(hash >> 40) * (1.0f / static_cast<float>(1ull << 24));
@@ -590,11 +582,8 @@ void Smooth(const DepthMapperOptions& options, bool remove_occlusions, DepthMap*
 
 }  // namespace
 
-bool DepthMapperOptions::Check(std::string* why) const {
-  auto fail = [why](const char* message) {
-    if (why != nullptr) *why = message;
-    return false;
-  };
+Status DepthMapperOptions::Validate() const {
+  const auto fail = [](const char* message) { return InvalidArgumentError(message); };
   if (!(min_gradient >= 0.0f)) return fail("min_gradient must be >= 0");
   if (!(min_epipolar_gradient >= 0.0f)) return fail("min_epipolar_gradient must be >= 0");
   if (!(min_epipolar_cos >= 0.0f && min_epipolar_cos <= 1.0f)) {
@@ -604,40 +593,41 @@ bool DepthMapperOptions::Check(std::string* why) const {
   if (!(sample_step_px >= 0.25f && sample_step_px <= 4.0f)) {
     return fail("sample_step_px must be in [0.25, 4]");
   }
-  if (!(min_search_px > 0.0f && max_search_px >= min_search_px)) {
-    return fail("need 0 < min_search_px <= max_search_px");
-  }
+  if (!(min_search_px > 0.0f)) return fail("min_search_px must be > 0");
+  if (!(max_search_px >= min_search_px)) return fail("max_search_px must be >= min_search_px");
   if ((max_search_px + min_search_px) / sample_step_px + 4.0f >
       static_cast<float>(kMaxSearchSamples)) {
     return fail("max_search_px / sample_step_px is too large");
   }
   if (!(search_sigmas > 0.0f)) return fail("search_sigmas must be > 0");
-  if (!(max_ssd > 0.0f && ssd_per_gradient >= 0.0f)) return fail("max_ssd must be > 0");
+  if (!(max_ssd > 0.0f)) return fail("max_ssd must be > 0");
+  if (!(ssd_per_gradient >= 0.0f)) return fail("ssd_per_gradient must be >= 0");
   if (!(second_best_ratio >= 1.0f)) return fail("second_best_ratio must be >= 1");
   if (!(min_depth > 0.0f)) return fail("min_depth must be > 0");
-  if (!(min_rescale > 0.0f && max_rescale > min_rescale)) {
-    return fail("need 0 < min_rescale < max_rescale");
-  }
+  if (!(min_rescale > 0.0f)) return fail("min_rescale must be > 0");
+  if (!(max_rescale > min_rescale)) return fail("max_rescale must be above min_rescale");
   if (!(image_noise_sigma > 0.0f)) return fail("image_noise_sigma must be > 0");
   if (!(epipolar_line_sigma_px >= 0.0f)) return fail("epipolar_line_sigma_px must be >= 0");
   if (!(max_variance > 0.0f)) return fail("max_variance must be > 0");
   if (!(consistency_sigmas > 0.0f)) return fail("consistency_sigmas must be > 0");
-  if (!(success_variance_factor >= 1.0f && failure_variance_factor >= 1.0f)) {
-    return fail("variance factors must be >= 1");
-  }
-  if (validity_initial_observe < 0 || validity_increment < 0 || validity_decrement < 0 ||
-      validity_max < 0 || validity_max_per_gradient < 0.0f || random_validity < 0 ||
-      points_validity < 0) {
-    return fail("validity counters must be >= 0");
-  }
+  if (!(success_variance_factor >= 1.0f)) return fail("success_variance_factor must be >= 1");
+  if (!(failure_variance_factor >= 1.0f)) return fail("failure_variance_factor must be >= 1");
+  if (validity_initial_observe < 0) return fail("validity_initial_observe must be >= 0");
+  if (validity_increment < 0) return fail("validity_increment must be >= 0");
+  if (validity_decrement < 0) return fail("validity_decrement must be >= 0");
+  if (validity_max < 0) return fail("validity_max must be >= 0");
+  if (validity_max_per_gradient < 0.0f) return fail("validity_max_per_gradient must be >= 0");
+  if (random_validity < 0) return fail("random_validity must be >= 0");
+  if (points_validity < 0) return fail("points_validity must be >= 0");
   if (validity_max + validity_max_per_gradient * 400.0f > 30000.0f) {
-    return fail("validity cap overflows int16");
+    return fail("validity_max + 400 validity_max_per_gradient overflows int16");
   }
   if (blacklist_threshold > 0 || blacklist_threshold < -100) {
     return fail("blacklist_threshold must be in [-100, 0]");
   }
-  if (!(converged_search_px >= 0.0f) || converged_skip_updates < 0 || converged_skip_updates > 80) {
-    return fail("need converged_search_px >= 0 and converged_skip_updates in [0, 80]");
+  if (!(converged_search_px >= 0.0f)) return fail("converged_search_px must be >= 0");
+  if (converged_skip_updates < 0 || converged_skip_updates > 80) {
+    return fail("converged_skip_updates must be in [0, 80]");
   }
   if (regularize_radius < 1 || regularize_radius > kBorder) {
     return fail("regularize_radius must be in [1, 3]");
@@ -650,7 +640,7 @@ bool DepthMapperOptions::Check(std::string* why) const {
     return fail("random_variance must be in (0, max_variance]");
   }
   if (!(fill_variance > 0.0f) || !std::isfinite(fill_variance)) {
-    return fail("fill_variance must be positive");
+    return fail("fill_variance must be positive and finite");
   }
   if (points_spread_radius_px < 0 || points_spread_radius_px > 50) {
     return fail("points_spread_radius_px must be in [0, 50]");
@@ -658,11 +648,14 @@ bool DepthMapperOptions::Check(std::string* why) const {
   if (!(points_relative_sigma > 0.0f)) return fail("points_relative_sigma must be > 0");
   if (!(min_baseline >= 0.0f)) return fail("min_baseline must be >= 0");
   if (!(propagation_relative_sigma >= 0.0f)) return fail("propagation_relative_sigma must be >= 0");
-  if (!(propagation_max_intensity_diff >= 0.0f && propagation_diff_per_gradient >= 0.0f)) {
-    return fail("propagation intensity thresholds must be >= 0");
+  if (!(propagation_max_intensity_diff >= 0.0f)) {
+    return fail("propagation_max_intensity_diff must be >= 0");
+  }
+  if (!(propagation_diff_per_gradient >= 0.0f)) {
+    return fail("propagation_diff_per_gradient must be >= 0");
   }
   if (num_threads < 1 || num_threads > 64) return fail("num_threads must be in [1, 64]");
-  return true;
+  return Status::Ok();
 }
 
 std::string UpdateStats::BriefReport() const {
@@ -675,12 +668,11 @@ std::string UpdateStats::BriefReport() const {
 }
 
 DepthMapper::DepthMapper(const DepthMapperOptions& options) : options_(options) {
-  [[maybe_unused]] std::string why;
-  assert(options_.Check(&why) && "invalid DepthMapperOptions");
+  EGO_CHECK(options_.Validate().ok() && "invalid DepthMapperOptions");
 }
 
 void DepthMapper::InitializeRandom(Keyframe* keyframe, uint64_t seed) const {
-  assert(keyframe != nullptr && keyframe->pyramid != nullptr);
+  EGO_CHECK(keyframe != nullptr && keyframe->pyramid != nullptr);
   const ImageLevel& level = keyframe->pyramid->level(0);
   const int width = level.intensity.cols;
   const int height = level.intensity.rows;
@@ -702,11 +694,11 @@ void DepthMapper::InitializeRandom(Keyframe* keyframe, uint64_t seed) const {
 }
 
 int DepthMapper::FillUnknown(Keyframe* keyframe, float inverse_depth) const {
-  assert(keyframe != nullptr && keyframe->pyramid != nullptr && inverse_depth > 0.0f);
+  EGO_CHECK(keyframe != nullptr && keyframe->pyramid != nullptr && inverse_depth > 0.0f);
   const ImageLevel& level = keyframe->pyramid->level(0);
   const int width = level.intensity.cols;
   const int height = level.intensity.rows;
-  assert(keyframe->depth.width() == width && keyframe->depth.height() == height);
+  EGO_CHECK(keyframe->depth.width() == width && keyframe->depth.height() == height);
   const float min_grad_sq = options_.min_gradient * options_.min_gradient;
   int filled = 0;
   for (int y = kBorder; y < height - kBorder; ++y) {
@@ -723,7 +715,7 @@ int DepthMapper::FillUnknown(Keyframe* keyframe, float inverse_depth) const {
 }
 
 int DepthMapper::CountGradientPixels(const Keyframe& keyframe) const {
-  assert(keyframe.pyramid != nullptr);
+  EGO_CHECK(keyframe.pyramid != nullptr);
   const ImageLevel& level = keyframe.pyramid->level(0);
   const float min_grad_sq = options_.min_gradient * options_.min_gradient;
   int count = 0;
@@ -739,7 +731,7 @@ int DepthMapper::CountGradientPixels(const Keyframe& keyframe) const {
 void DepthMapper::InitializeFromPoints(
     Keyframe* keyframe,
     const std::vector<std::pair<Eigen::Vector2d, double>>& pixel_and_inverse_depth) const {
-  assert(keyframe != nullptr && keyframe->pyramid != nullptr);
+  EGO_CHECK(keyframe != nullptr && keyframe->pyramid != nullptr);
   const ImageLevel& level = keyframe->pyramid->level(0);
   const int width = level.intensity.cols;
   const int height = level.intensity.rows;
@@ -787,7 +779,7 @@ void DepthMapper::InitializeFromPoints(
 UpdateStats DepthMapper::Update(Keyframe* keyframe, const ImagePyramid& frame,
                                 const SE3d& frame_from_keyframe) const {
   const auto start_time = std::chrono::steady_clock::now();
-  assert(keyframe != nullptr && keyframe->pyramid != nullptr);
+  EGO_CHECK(keyframe != nullptr && keyframe->pyramid != nullptr);
   const ImageLevel& keyframe_level = keyframe->pyramid->level(0);
   const ImageLevel& frame_level = frame.level(0);
   DepthMap& map = keyframe->depth;
@@ -862,8 +854,8 @@ UpdateStats DepthMapper::Update(Keyframe* keyframe, const ImagePyramid& frame,
 
 void DepthMapper::Propagate(const Keyframe& old_keyframe, const SE3d& new_from_old,
                             Keyframe* new_keyframe) const {
-  assert(old_keyframe.pyramid != nullptr && new_keyframe != nullptr &&
-         new_keyframe->pyramid != nullptr);
+  EGO_CHECK(old_keyframe.pyramid != nullptr && new_keyframe != nullptr &&
+            new_keyframe->pyramid != nullptr);
   const ImageLevel& old_level = old_keyframe.pyramid->level(0);
   const ImageLevel& new_level = new_keyframe->pyramid->level(0);
   const DepthMap& old_map = old_keyframe.depth;
@@ -947,7 +939,7 @@ void DepthMapper::Propagate(const Keyframe& old_keyframe, const SE3d& new_from_o
 }
 
 void DepthMapper::Regularize(Keyframe* keyframe) const {
-  assert(keyframe != nullptr && keyframe->pyramid != nullptr);
+  EGO_CHECK(keyframe != nullptr && keyframe->pyramid != nullptr);
   FillHoles(options_, keyframe->pyramid->level(0), &keyframe->depth);
   Smooth(options_, /*remove_occlusions=*/false, &keyframe->depth);
 }

@@ -7,31 +7,30 @@
 #include <random>
 #include <vector>
 
+#include "core/base/math.h"
+
 namespace ego {
 
-bool GroundPlaneOptions::Check(std::string* why) const {
-  const auto fail = [why](const char* message) {
-    if (why != nullptr) *why = message;
-    return false;
-  };
+Status GroundPlaneOptions::Validate() const {
   if (!(min_ray_below_deg >= 0.0 && min_ray_below_deg < 90.0)) {
-    return fail("ground min_ray_below_deg must be in [0, 90)");
+    return InvalidArgumentError("ground min_ray_below_deg must be in [0, 90)");
   }
-  if (!(max_relative_sigma > 0.0)) return fail("ground max_relative_sigma must be > 0");
+  if (!(max_relative_sigma > 0.0))
+    return InvalidArgumentError("ground max_relative_sigma must be > 0");
   if (!(max_normal_angle_deg > 0.0 && max_normal_angle_deg < 90.0)) {
-    return fail("ground max_normal_angle_deg must be in (0, 90)");
+    return InvalidArgumentError("ground max_normal_angle_deg must be in (0, 90)");
   }
   if (!(inlier_relative > 0.0 && inlier_relative < 1.0)) {
-    return fail("ground inlier_relative must be in (0, 1)");
+    return InvalidArgumentError("ground inlier_relative must be in (0, 1)");
   }
-  if (!(below_penalty >= 0.0)) return fail("ground below_penalty must be >= 0");
-  if (ransac_iterations < 1) return fail("ground ransac_iterations must be >= 1");
-  if (min_inliers < 3) return fail("ground min_inliers must be >= 3");
+  if (!(below_penalty >= 0.0)) return InvalidArgumentError("ground below_penalty must be >= 0");
+  if (ransac_iterations < 1) return InvalidArgumentError("ground ransac_iterations must be >= 1");
+  if (min_inliers < 3) return InvalidArgumentError("ground min_inliers must be >= 3");
   if (!(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0)) {
-    return fail("ground min_inlier_fraction must be in [0, 1]");
+    return InvalidArgumentError("ground min_inlier_fraction must be in [0, 1]");
   }
-  if (max_points < 3) return fail("ground max_points must be >= 3");
-  return true;
+  if (max_points < 3) return InvalidArgumentError("ground max_points must be >= 3");
+  return Status::Ok();
 }
 
 namespace {
@@ -65,7 +64,7 @@ std::optional<GroundPlane> FitGroundPlane(const DepthMap& depth, const PinholeCa
                                           const GroundPlaneOptions& options, uint64_t seed) {
   if (depth.empty() || down_in_cam.norm() <= 0.0) return std::nullopt;
   const Eigen::Vector3d down = down_in_cam.normalized();
-  const double min_sin_below = std::sin(options.min_ray_below_deg * M_PI / 180.0);
+  const double min_sin_below = std::sin(DegToRad(options.min_ray_below_deg));
   const double max_relative_variance = options.max_relative_sigma * options.max_relative_sigma;
   std::vector<Eigen::Vector3d> points;
   for (int y = 0; y < depth.height(); ++y) {
@@ -87,7 +86,7 @@ std::optional<GroundPlane> FitGroundPlane(const DepthMap& depth, const PinholeCa
     std::shuffle(points.begin(), points.end(), random);
     points.resize(static_cast<size_t>(options.max_points));
   }
-  const double min_normal_cos = std::cos(options.max_normal_angle_deg * M_PI / 180.0);
+  const double min_normal_cos = std::cos(DegToRad(options.max_normal_angle_deg));
   std::uniform_int_distribution<size_t> pick(0, points.size() - 1);
   Eigen::Vector3d best_normal = down;
   double best_height = 0.0;
@@ -166,20 +165,22 @@ SO3d FloorTiltCorrection(const Eigen::Vector3d& measured_down,
   return SO3d::Exp(gain * (angle - deadband_rad) * axis.normalized());
 }
 
-bool FloorTiltOptions::Check(std::string* why) const {
-  const auto fail = [why](const char* message) {
-    if (why != nullptr) *why = message;
-    return false;
-  };
-  if (reference_floors < 1 || confirm_floors < 1 || confirm_small < 1)
-    return fail("ground tilt: reference and confirm floors must be >= 1");
-  if (!(gain > 0.0 && gain <= 1.0)) return fail("ground tilt: gain must be in (0, 1]");
-  if (!(deadband_deg >= 0.0 && max_deg > deadband_deg))
-    return fail("ground tilt: a deadband >= 0 below the largest angle");
-  if (!(agree_deg > 0.0)) return fail("ground tilt: agree_deg must be > 0");
-  if (!(confirmed_max_deg >= 0.0 && confirmed_max_deg < 90.0))
-    return fail("ground tilt: confirmed_max_deg must be in [0, 90)");
-  return true;
+Status FloorTiltOptions::Validate() const {
+  if (reference_floors < 1)
+    return InvalidArgumentError("ground tilt: reference_floors must be >= 1");
+  if (confirm_floors < 1) return InvalidArgumentError("ground tilt: confirm_floors must be >= 1");
+  if (confirm_small < 1) return InvalidArgumentError("ground tilt: confirm_small must be >= 1");
+  if (!(gain > 0.0 && gain <= 1.0))
+    return InvalidArgumentError("ground tilt: gain must be in (0, 1]");
+  if (!(deadband_deg >= 0.0)) return InvalidArgumentError("ground tilt: deadband_deg must be >= 0");
+  if (!(max_deg > deadband_deg)) {
+    return InvalidArgumentError("ground tilt: max_deg must be above deadband_deg");
+  }
+  if (!(agree_deg > 0.0)) return InvalidArgumentError("ground tilt: agree_deg must be > 0");
+  if (!(confirmed_max_deg >= 0.0 && confirmed_max_deg < 90.0)) {
+    return InvalidArgumentError("ground tilt: confirmed_max_deg must be in [0, 90)");
+  }
+  return Status::Ok();
 }
 
 namespace {
@@ -189,7 +190,7 @@ double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }  // namespace
 
 SO3d FloorTiltTracker::Update(const Eigen::Vector3d& floor_down) {
-  constexpr double kRad = M_PI / 180.0;
+  constexpr double kRad = DegToRad(1.0);
   last_measured_turn_.reset();
   if (reference_count_ < options_.reference_floors) {
     reference_ += floor_down.normalized();

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "core/base/math.h"
+#include "core/base/status.h"
 #include "core/camera/pinhole_camera.h"
 #include "core/geometry/so3.h"
 #include "core/vo/confirmation_gate.h"
@@ -45,7 +47,7 @@ struct GroundPlaneOptions {
   double min_inlier_fraction = 0.3;  // Of the candidate points [1].
   int max_points = 4000;             // Candidates subsampled to at most this.
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 struct GroundPlane {
@@ -88,7 +90,7 @@ struct FloorTiltOptions {
   double agree_deg = 2.0;           // Between consecutive ones [deg].
   double confirmed_max_deg = 30.0;  // Largest confirmed angle; 0: none [deg].
 
-  bool Check(std::string* why) const;
+  Status Validate() const;
 };
 
 // The tilt corrections of a sequence of keyframes from their floors: the
@@ -103,8 +105,8 @@ class FloorTiltTracker {
  public:
   explicit FloorTiltTracker(const FloorTiltOptions& options)
       : options_(options),
-        gate_(options.max_deg * M_PI / 180.0, options.confirm_floors,
-              options.confirmed_max_deg * M_PI / 180.0) {}
+        gate_(DegToRad(options.max_deg), options.confirm_floors,
+              DegToRad(options.confirmed_max_deg)) {}
 
   // The world rotation for the next keyframe from the floor normal
   // `floor_down` (in the world, through the keyframe's estimated rotation;

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <random>
 
+#include "core/base/math.h"
+
 namespace ego {
 namespace {
 
-constexpr double kRad = M_PI / 180.0;
+constexpr double kRad = DegToRad(1.0);
 
 double AngleDeg(const SO3d& a, const SO3d& b) { return (a * b.inverse()).Log().norm() / kRad; }
 
@@ -245,6 +247,21 @@ TEST(Manhattan, AngleOffSaysHowFarAnEstimateIsFromTheEdgesAndChangesNothing) {
   EXPECT_EQ(tracker.off_run(), 0);
   EXPECT_LT(tracker.Update(far, seen(truth)).Log().norm(), 1e-12);
   EXPECT_EQ(tracker.off_run(), 1);
+}
+
+TEST(ManhattanOptionsTest, ValidateNamesTheBadField) {
+  EXPECT_TRUE(ManhattanOptions().Validate().ok());
+  EXPECT_TRUE(ManhattanCorrectionOptions().Validate().ok());
+  ManhattanOptions lines;
+  lines.min_lines_per_axis = 1;
+  EXPECT_EQ(lines.Validate().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(lines.Validate().message().find("min_lines_per_axis"), std::string::npos);
+  ManhattanCorrectionOptions correction;
+  correction.gain = 1.5;
+  EXPECT_NE(correction.Validate().message().find("gain"), std::string::npos);
+  correction = ManhattanCorrectionOptions();
+  correction.confirm_keyframes = 0;
+  EXPECT_NE(correction.Validate().message().find("confirm_keyframes"), std::string::npos);
 }
 
 }  // namespace
