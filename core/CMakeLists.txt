@@ -5,12 +5,14 @@ add_subdirectory(image)
 add_subdirectory(vo)
 add_subdirectory(loop)
 add_subdirectory(rotavg)
+add_subdirectory(engine)
 
 # The engine facade (core/egomotion_estimator.h).
 egotask_add_library(ego_egomotion
   SRCS
     egomotion_estimator.cc
   PUBLIC_DEPS
+    ego_engine
     ego_vo
     ego_loop
     ego_camera

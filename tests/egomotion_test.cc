@@ -138,12 +138,12 @@ void ExpectAccurate(const RunResult& run) {
 TEST(EgomotionTest, StreetWalkIsTrackedWithoutBreaks) {
   const RunResult run = RunScenario("street_walk", 240, 1, /*blur=*/false);
   ExpectAccurate(run);
-  // The floor is found and holds the scale (EgomotionOptions::ground_scale):
+  // The floor is found and holds the scale (EgomotionOptions::floor):
   // after the five reference keyframes, most of the others.
   EXPECT_GE(run.summary.ground_scale_updates, (run.summary.keyframes - 5) / 2)
       << run.summary.BriefReport();
   // Its normal agrees with the tracked tilt to within the deadband on a
-  // walk without blur (EgomotionOptions::ground_tilt): the floor's noise
+  // walk without blur (EgomotionOptions::floor): the floor's noise
   // does not turn the camera.
   EXPECT_LE(run.summary.ground_tilt_updates, run.summary.keyframes / 4)
       << run.summary.BriefReport();
@@ -211,8 +211,8 @@ TEST(EgomotionTest, LoopCorrectionsLeaveNoStepBetweenFrames) {
   TrajectoryEvalOptions eval_options;
   eval_options.rpe_windows_s = {1.0 / 30.0};
   EgomotionOptions ablated;
-  ablated.loop.detect_loops = false;
-  ablated.loop.average_rotations = false;
+  ablated.loop.closer.detect_loops = false;
+  ablated.loop.closer.average_rotations = false;
   const RunResult without =
       RunScenario("sharp_turns", 360, 4, /*blur=*/false, 0, 0, {}, ablated, eval_options);
   const RunResult with =
@@ -229,21 +229,21 @@ TEST(EgomotionTest, LoopCorrectionsLeaveNoStepBetweenFrames) {
 
 // A rotation check told to trust every 2D rotation 0.3 deg from the tracked
 // one: the edges of a keyframe that agree with its tracked rotation keep it
-// (rotation_check_edges_veto_deg), and the trajectory is better for it, the
+// (rotation_check.edges_veto_deg), and the trajectory is better for it, the
 // depth-free rotations being the worse ones here (corridor_walk seed 2: 8
 // replacements, 0.49 deg RMS; with the veto none, 0.32 deg).
 TEST(EgomotionTest, EdgesThatAgreeWithTheTrackedRotationKeepItAgainstThe2DOne) {
   EgomotionOptions options;
-  options.loop.detect_loops = false;
-  options.loop.average_rotations = false;
-  options.rotation_check.max_disagreement_deg = 0.3;
-  options.rotation_check.min_disagreement_sigmas = 0.0;
-  options.rotation_check.max_checked_inlier_ratio = 0.0;
-  options.rotation_check.max_posed_inlier_ratio = 0.0;
-  options.rotation_check_prior_veto_deg = 0.0;
-  options.rotation_check_triangle_deg = 0.0;
+  options.loop.closer.detect_loops = false;
+  options.loop.closer.average_rotations = false;
+  options.rotation_check.two_d.max_disagreement_deg = 0.3;
+  options.rotation_check.two_d.min_disagreement_sigmas = 0.0;
+  options.rotation_check.two_d.max_checked_inlier_ratio = 0.0;
+  options.rotation_check.two_d.max_posed_inlier_ratio = 0.0;
+  options.rotation_check.prior_veto_deg = 0.0;
+  options.rotation_check.triangle_deg = 0.0;
   EgomotionOptions without_veto = options;
-  without_veto.rotation_check_edges_veto_deg = 0.0;
+  without_veto.rotation_check.edges_veto_deg = 0.0;
   const RunResult kept = RunScenario("corridor_walk", 180, 2, /*blur=*/false, 0, 0, {}, options);
   const RunResult replaced =
       RunScenario("corridor_walk", 180, 2, /*blur=*/false, 0, 0, {}, without_veto);

@@ -109,7 +109,7 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
   app.add_option("--width", options->engine.undistort.working_width,
                  "Working image width, at most the video's [px]")
       ->capture_default_str();
-  app.add_option("--keyframe-interval", options->engine.keyframe_interval,
+  app.add_option("--keyframe-interval", options->engine.keyframes.interval,
                  "Frames between keyframes at most")
       ->capture_default_str();
   app.add_option(
@@ -118,39 +118,39 @@ void AddTrajectoryRunOptions(CLI::App& app, TrajectoryRunOptions* options) {
          "second one while the tracker waits (same result)")
       ->check(CLI::Range(1, 2))
       ->capture_default_str();
-  app.add_option("--motion-prior", options->engine.motion_prior_weight,
+  app.add_option("--motion-prior", options->engine.tracking.motion_prior.weight,
                  "Weight of the walking-motion prior on each frame's camera centre [grey "
                  "levels^2 per sigma^2]; 0 turns it off")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
-  AddSwitch(app, "rotation-check", &options->engine.check_keyframe_rotations,
+  AddSwitch(app, "rotation-check", &options->engine.rotation_check.enabled,
             "Check each new keyframe's tracked rotation against the depth-free 2D rotation "
             "from its parent and take the 2D one when they disagree");
-  AddSwitch(app, "ground-scale", &options->engine.ground_scale,
+  AddSwitch(app, "ground-scale", &options->engine.floor.hold_scale,
             "Hold the scale by the camera's height above the floor fitted to each keyframe's "
             "depth (right for a head-mounted camera)");
-  AddSwitch(app, "ground-tilt", &options->engine.ground_tilt,
+  AddSwitch(app, "ground-tilt", &options->engine.floor.hold_tilt,
             "Hold the camera's pitch and roll by the normal of the floor fitted to each "
             "keyframe's depth");
-  AddSwitch(app, "manhattan", &options->engine.manhattan,
+  AddSwitch(app, "manhattan", &options->engine.manhattan.enabled,
             "Hold the camera's rotation, heading included, by the three directions of the "
             "straight edges of a built scene (corridors, rooms, streets), seen at each keyframe");
   // Ablations of the paper's contribution (section 4).
-  AddSwitch(app, "loop-closure", &options->engine.loop.detect_loops,
+  AddSwitch(app, "loop-closure", &options->engine.loop.closer.detect_loops,
             "Close short local loops (the head looking back where it looked seconds ago) "
             "and correct rotations by rotation averaging");
   app.add_flag_function(
       "--no-rotation-averaging",
-      [options](int64_t) { options->engine.loop.average_rotations = false; },
+      [options](int64_t) { options->engine.loop.closer.average_rotations = false; },
       "Do not correct keyframe rotations by rotation averaging (implies no loop corrections)");
   app.add_flag_function(
-      "--no-reinit", [options](int64_t) { options->engine.reinitialize = false; },
+      "--no-reinit", [options](int64_t) { options->engine.loop.reinitialize = false; },
       "Do not re-estimate the translation after a rotation correction");
   app.add_flag_function(
-      "--no-turn-positions", [options](int64_t) { options->engine.turn_positions = false; },
+      "--no-turn-positions", [options](int64_t) { options->engine.loop.turn_positions = false; },
       "Keep the keyframes' positions where they were when rotation averaging turns their "
       "rotations (by default each keyframe keeps its tracked displacement from its parent)");
-  app.add_option("--loop-gauge-sigma", options->engine.loop.gauge_sigma_deg,
+  app.add_option("--loop-gauge-sigma", options->engine.loop.closer.gauge_sigma_deg,
                  "Let the floor and the edges turn each averaged window as a whole, its oldest "
                  "keyframe held at this sigma [deg]; 0 holds it fixed. For recordings of a minute "
                  "or more: less heading drift over tens of seconds, a little more rotation error "
@@ -237,7 +237,7 @@ StatusOr<TrajectoryRun> ComputeTrajectory(const std::string& input,
   run.summary.breaks = run.engine.breaks;
   run.summary.segments = run.engine.breaks + 1;
   run.summary.initialization = run.engine.initialization;
-  if (options.engine.loop.detect_loops && options.engine.loop.average_rotations) {
+  if (options.engine.loop.closer.detect_loops && options.engine.loop.closer.average_rotations) {
     LoopSummary loops;
     loops.found = run.engine.loops;
     loops.edges = run.engine.loop_edges;

@@ -27,6 +27,9 @@ class ConfirmationGate {
   }
 
   int run() const { return run_; }  // Measurements in a row beyond max_angle.
+  // Whether the last measurement is to be corrected: within max_angle, or
+  // the confirm-th (or later) in a row beyond it.
+  bool taken() const { return run_ == 0 || run_ >= confirm_; }
 
  private:
   double max_angle_;
