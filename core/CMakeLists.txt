@@ -11,6 +11,7 @@ add_subdirectory(engine)
 egotask_add_library(ego_egomotion
   SRCS
     egomotion_estimator.cc
+    egomotion_options.cc
   PUBLIC_DEPS
     ego_engine
     ego_vo

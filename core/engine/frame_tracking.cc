@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/base/logging.h"
 #include "core/base/math.h"
 
 namespace ego {
@@ -58,6 +59,96 @@ double StepAngleToPriorDeg(const SE3d& frame_from_keyframe, const MotionState& m
                            const SE3d& prior_motion) {
   const SE3d step = frame_from_keyframe * motion.last_frame_from_keyframe.inverse();
   return RadToDeg(AngularDistance(step.rotation(), prior_motion.rotation()));
+}
+
+bool PlausibleAfterLoss(const TrackingResult& result, int lost_run, double typical_residual,
+                        double factor) {
+  if (lost_run == 0 || typical_residual <= 0.0) return true;
+  return result.residual_rms <= factor * typical_residual;
+}
+
+namespace {
+
+// The first guess that tracks plausibly; `*used` is its index, or the
+// number of guesses when none did.
+TrackingResult TrackGuesses(const GuessContext& c, const std::vector<TrackingHypothesis>& guesses,
+                            const CenterPrior& centre_prior, double reacquire_factor,
+                            size_t* used) {
+  TrackingResult result;
+  for (size_t hypothesis = 0; hypothesis < guesses.size(); ++hypothesis) {
+    const TrackingHypothesis& guess = guesses[hypothesis];
+    *used = hypothesis;
+    result = c.tracker->Track(*c.keyframe, *c.frame, guess.frame_from_keyframe, c.brightness,
+                              guess.skip_sparse_levels, centre_prior);
+    if (result.ok &&
+        !PlausibleAfterLoss(result, c.lost_run, c.typical_residual, reacquire_factor)) {
+      result.ok = false;
+      result.message =
+          "residual " + std::to_string(result.residual_rms) + " too high to take up tracking again";
+    }
+    if (result.ok) return result;
+    EGO_LOG(kDebug) << "frame " << c.index << ": guess " << hypothesis
+                    << (guess.from_prior ? " (prior)" : "") << ": " << result.BriefReport();
+    // While lost, only the predictions: that keeps the cost bounded.
+    if (c.lost_run > 0 && !guesses[std::min(hypothesis + 1, guesses.size() - 1)].from_prior) {
+      break;
+    }
+  }
+  *used = guesses.size();
+  return result;
+}
+
+// The arbitration of a tracked `result` with the rotation prior; false when
+// the kept result is still beyond prior_reject_deg.
+bool ArbitrateWithPrior(const GuessContext& c, const std::vector<TrackingHypothesis>& guesses,
+                        const CenterPrior& centre_prior, const SE3d& prior_motion,
+                        const TrackingOptions& options, TrackingResult* result) {
+  const double disagreement_deg =
+      StepAngleToPriorDeg(result->frame_from_keyframe, *c.motion, prior_motion);
+  if (!(disagreement_deg > options.prior_check_deg)) return true;
+  for (const TrackingHypothesis& guess : guesses) {
+    if (!guess.from_prior) continue;
+    const TrackingResult second =
+        c.tracker->Track(*c.keyframe, *c.frame, guess.frame_from_keyframe, c.brightness,
+                         guess.skip_sparse_levels, centre_prior);
+    EGO_LOG(kDebug) << "frame " << c.index << ": tracked rotation " << disagreement_deg
+                    << " deg off the prior; residual " << result->residual_rms << " vs "
+                    << second.residual_rms << " from the prior"
+                    << (guess.skip_sparse_levels ? " (finer levels)" : "");
+    if (second.ok) {
+      if (StepAngleToPriorDeg(second.frame_from_keyframe, *c.motion, prior_motion) <
+          disagreement_deg) {
+        *result = second;
+      }
+      break;
+    }
+  }
+  const double kept_deg = StepAngleToPriorDeg(result->frame_from_keyframe, *c.motion, prior_motion);
+  if (options.prior_reject_deg > 0.0 && kept_deg > options.prior_reject_deg) {
+    EGO_LOG(kDebug) << "frame " << c.index << ": tracked " << kept_deg
+                    << " deg off the prior, not taken";
+    result->ok = false;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TrackingResult TrackFromGuesses(const GuessContext& context,
+                                const std::optional<SE3d>& prior_motion,
+                                const TrackingOptions& options, bool* tracked) {
+  const std::vector<TrackingHypothesis> guesses =
+      TrackingHypotheses(*context.motion, prior_motion, options.max_rotation_hypothesis_deg);
+  const CenterPrior centre_prior = MotionCenterPrior(*context.motion, options.motion_prior);
+  size_t used = 0;
+  TrackingResult result =
+      TrackGuesses(context, guesses, centre_prior, options.reacquire_residual_factor, &used);
+  *tracked = used < guesses.size();
+  if (*tracked && !guesses[used].from_prior && prior_motion) {
+    *tracked = ArbitrateWithPrior(context, guesses, centre_prior, *prior_motion, options, &result);
+  }
+  return result;
 }
 
 }  // namespace ego

@@ -5,6 +5,8 @@
 
 #include "core/base/status.h"
 #include "core/geometry/se3.h"
+#include "core/image/image_pyramid.h"
+#include "core/vo/keyframe.h"
 #include "core/vo/rotation_aligner.h"
 #include "core/vo/tracker.h"
 
@@ -93,5 +95,34 @@ CenterPrior MotionCenterPrior(const MotionState& motion, const MotionPriorOption
 // `frame_from_keyframe` and the rotation prior's.
 double StepAngleToPriorDeg(const SE3d& frame_from_keyframe, const MotionState& motion,
                            const SE3d& prior_motion);
+
+// After lost frames (`lost_run` > 0) the prediction may be far off and the
+// tracker can settle on a wrong pose that still passes its own tests: taking
+// up tracking again needs a residual of at most `factor` times the usual one
+// (`typical_residual`, 0 while unknown).
+bool PlausibleAfterLoss(const TrackingResult& result, int lost_run, double typical_residual,
+                        double factor);
+
+// What tracking one frame against the active keyframe reads.
+struct GuessContext {
+  DirectTracker* tracker = nullptr;
+  const Keyframe* keyframe = nullptr;
+  const ImagePyramid* frame = nullptr;
+  const MotionState* motion = nullptr;
+  AffineBrightness brightness;
+  int lost_run = 0;               // Lost frames just before this one.
+  double typical_residual = 0.0;  // Running mean of the tracked frames' residuals.
+  int64_t index = 0;              // For the log.
+};
+
+// Tracks the frame from the TrackingHypotheses in turn (while lost, only the
+// predictions). A result that turned otherwise than the rotation prior by
+// more than prior_check_deg is suspect: the prior's guesses are tracked too
+// and the result nearer the prior kept (residuals do not decide: a wrong
+// pose with fewer points in view can have the lower one); one still beyond
+// prior_reject_deg is not taken. `*tracked` says whether one was.
+TrackingResult TrackFromGuesses(const GuessContext& context,
+                                const std::optional<SE3d>& prior_motion,
+                                const TrackingOptions& options, bool* tracked);
 
 }  // namespace ego

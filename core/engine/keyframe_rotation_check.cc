@@ -147,8 +147,8 @@ KeyframeRotationCheck::Outcome KeyframeRotationCheck::Check(const Input& input,
                     << "/" << check.rotation.matches << " inliers, sigma "
                     << check.rotation.sigma_deg << " deg, " << check.disagreement_deg
                     << " deg from the tracked one; 2D ["
-                    << (check.rotation.b_from_a.Log() * (180.0 / M_PI)).transpose() << "] tracked ["
-                    << (tracked.Log() * (180.0 / M_PI)).transpose() << "]" << edges_angles
+                    << (check.rotation.b_from_a.Log() * RadToDeg(1.0)).transpose() << "] tracked ["
+                    << (tracked.Log() * RadToDeg(1.0)).transpose() << "]" << edges_angles
                     << (check.replace ? ", replaced" : "")
                     << (veto ? ", kept: " + *veto : std::string());
     if (check.replace) {
