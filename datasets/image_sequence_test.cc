@@ -130,7 +130,8 @@ TEST_F(ImageSequenceTest, TumListWithMissingAndUnreadableImages) {
   EXPECT_EQ(frames[2].index, 3);
   EXPECT_EQ((*source)->stats().corrupt_frames, 2);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("2 missing, unreadable or differently sized"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("2 missing, unreadable or differently sized"), std::string::npos)
+      << warnings[0];
 }
 
 TEST_F(ImageSequenceTest, MalformedTumListNamesTheLine) {

@@ -19,6 +19,7 @@
 
 #include <opencv2/core/utility.hpp>
 
+#include "core/base/stats.h"
 #include "core/camera/undistorter.h"
 #include "core/loop/pairwise_rotation.h"
 #include "datasets/calibration_io.h"
@@ -35,11 +36,6 @@ double CpuMs() {
   timespec now{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
   return 1e3 * static_cast<double>(now.tv_sec) + 1e-6 * static_cast<double>(now.tv_nsec);
-}
-
-double Percentile(std::vector<double> values, double fraction) {
-  std::sort(values.begin(), values.end());
-  return values[std::min(values.size() - 1, static_cast<size_t>(fraction * values.size()))];
 }
 
 }  // namespace
@@ -132,9 +128,10 @@ int main(int argc, char** argv) {
       continue;
     }
     std::printf("| %d frames (%.1f s) | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.2f, %.2f |\n",
-                separation, separation / 29.97, pairs, failed, essential, Percentile(errors, 0.5),
-                Percentile(errors, 0.9), Percentile(errors, 1.0), Percentile(sigmas, 0.5),
-                Percentile(times_ms, 0.5), Percentile(cpu_ms, 0.5));
+                separation, separation / 29.97, pairs, failed, essential,
+                ego::Percentile(errors, 0.5), ego::Percentile(errors, 0.9),
+                ego::Percentile(errors, 1.0), ego::Percentile(sigmas, 0.5),
+                ego::Percentile(times_ms, 0.5), ego::Percentile(cpu_ms, 0.5));
   }
   return 0;
 }

@@ -1,12 +1,12 @@
 // Validate() of the engine parts' options.
 #include <string>
 
+#include "core/engine/field_status.h"
 #include "core/engine/floor_corrector.h"
 #include "core/engine/floor_scale.h"
 #include "core/engine/frame_tracking.h"
 #include "core/engine/keyframe_decision.h"
 #include "core/engine/keyframe_rotation_check.h"
-#include "core/engine/field_status.h"
 #include "core/engine/loop_options.h"
 #include "core/engine/manhattan_edges.h"
 #include "core/engine/relocalizer.h"

@@ -142,7 +142,7 @@ struct RotationCheckOptions {
   // sideways step, and the essential matrix may settle on the other
   // solution). Default 0.93: above the ratios of the right replacements,
   // below those of most wrong ones (the engine's edges veto the others,
-  // EgomotionOptions::rotation_check_edges_veto_deg). Lower it to veto more
+  // EgomotionOptions::rotation_check.edges_veto_deg). Lower it to veto more
   // replacements; 0 turns the test off [1].
   double max_checked_inlier_ratio = 0.93;
   // First, given the checked pose's translation (CheckRotation's

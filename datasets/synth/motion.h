@@ -62,9 +62,9 @@ struct HeadMotionOptions {
   // Labels only (the motion is not changed): a frame of a walking or climbing
   // episode whose body moves slower than this is labelled stationary, as at
   // the first and last frames of a walk that starts or ends standing. A
-  // standing head sways at up to about this speed (10-frame head speed while
-  // standing in mixed_day: 90th percentile 0.04-0.06 m/s), so slower walking
-  // cannot be told from standing by anything on the head.
+  // standing head sways at up to about this speed, so slower walking cannot
+  // be told from standing by anything on the head. Raise it with a
+  // generator whose standing sway is larger.
   double standing_speed_m_s = 0.05;
 
   // InvalidArgument naming the first option or range out of bounds.
