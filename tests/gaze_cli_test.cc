@@ -14,6 +14,7 @@
 
 #include "datasets/task_results.h"
 #include "tests/cli_test_util.h"
+#include "tests/walk_trajectory_testing.h"
 
 namespace ego {
 namespace {
@@ -21,30 +22,7 @@ namespace {
 using ego::testing::RunEgotask;
 using ego::testing::RunSynth;
 using ego::testing::TemporaryFolder;
-
-constexpr double kDeg = M_PI / 180.0;
-
-// A TUM trajectory at 30 Hz: walking along +x with the head sweeping, and
-// from 8 s to 11 s the optical axis held on one point.
-void WriteWalkWithFixation(const std::string& path, const Eigen::Vector3d& target) {
-  std::ofstream out(path);
-  out << "# timestamp tx ty tz qx qy qz qw\n";
-  for (int i = 0; i < 600; ++i) {
-    const double t = i / 30.0;
-    const Eigen::Vector3d centre(1.4 * t, 0.0, 1.6 + 0.015 * std::sin(4.0 * M_PI * t));
-    const double yaw = 18.0 * kDeg * std::sin(2.0 * M_PI * 0.35 * t);
-    Eigen::Vector3d z(std::cos(yaw) * std::cos(0.1), std::sin(yaw) * std::cos(0.1), -std::sin(0.1));
-    if (t >= 8.0 && t <= 11.0) z = (target - centre).normalized();
-    const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-    Eigen::Matrix3d rotation;
-    rotation << x, z.cross(x), z;
-    const Eigen::Quaterniond q(rotation);
-    char line[256];
-    std::snprintf(line, sizeof(line), "%.9f %.9f %.9f %.9f %.12f %.12f %.12f %.12f\n", t,
-                  centre.x(), centre.y(), centre.z(), q.x(), q.y(), q.z(), q.w());
-    out << line;
-  }
-}
+using ego::testing::WriteWalkWithFixation;
 
 int Lines(const std::string& text) {
   int n = 0;
